@@ -13,7 +13,7 @@ $SUDO apt-get install -y --no-install-recommends \
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   fonts-liberation2 fonts-dejavu-core fonts-urw-base35 fontconfig \
-  xvfb xauth xdotool libgl1-mesa-dri mesa-utils \
+  xvfb xauth xdotool python3 python3-xlib libgl1-mesa-dri mesa-utils \
   admesh gnuplot
 # Node.js + npm run Khronos' glTF-Validator in the export tests. Some images ship their own
 # Node.js (which conflicts with Debian's npm package): only install Debian's when absent.
