@@ -1,4 +1,11 @@
 // Applying a text patch (see the header).
+//
+// The output is the base's connectivity copied array by array (OpenMesh's kernel copy, about
+// memcpy speed), the replaced faces deleted, the patch's vertices and faces added with
+// add_face (a halfedge search per face, but only for the patch), and then the holes the
+// deletions left closed by moving the last live element of each kind into each hole. Only
+// the moved elements' neighbours are rewritten, so apart from the copy the cost is the size
+// of the patch; OpenMesh's garbage_collection would rewrite every handle of the mesh.
 #include "core/build/apply_patch.h"
 
 #include <algorithm>
@@ -7,6 +14,97 @@
 #include "core/base/errors.h"
 
 namespace geotext {
+namespace {
+
+using OpenMesh::EdgeHandle;
+using OpenMesh::FaceHandle;
+using OpenMesh::HalfedgeHandle;
+using OpenMesh::VertexHandle;
+
+// Moves the live face `from` into the deleted slot `to`: its halfedges and every face
+// property (status, ...) follow it.
+void move_face(Mesh& m, int from, int to) {
+  const FaceHandle dst(to);
+  const HalfedgeHandle h0 = m.halfedge_handle(FaceHandle(from));
+  m.set_halfedge_handle(dst, h0);
+  HalfedgeHandle h = h0;
+  do {
+    m.set_face_handle(h, dst);
+    h = m.next_halfedge_handle(h);
+  } while (h != h0);
+  for (size_t i = 0; i < m.n_fprops(); ++i) m._fprop(i).copy(from, to);
+}
+
+// Moves the live vertex `from` into the deleted slot `to`. A vertex is referenced only by
+// the halfedges that end at it: the opposites of its outgoing ones, one turn around it.
+void move_vertex(Mesh& m, int from, int to) {
+  const VertexHandle dst(to);
+  const HalfedgeHandle out0 = m.halfedge_handle(VertexHandle(from));
+  m.set_halfedge_handle(dst, out0);
+  HalfedgeHandle h = out0;
+  do {
+    const HalfedgeHandle in = m.opposite_halfedge_handle(h);
+    m.set_vertex_handle(in, dst);
+    h = m.next_halfedge_handle(in);
+  } while (h != out0);
+  for (size_t i = 0; i < m.n_vprops(); ++i) m._vprop(i).copy(from, to);
+}
+
+// Moves the live edge `from` (halfedges 2 from, 2 from + 1) into the deleted slot `to`,
+// relinking the neighbours' next/prev and the handles of its start vertices and faces.
+void move_edge(Mesh& m, int from, int to) {
+  auto moved = [&](HalfedgeHandle h) {
+    return h.idx() / 2 == from ? HalfedgeHandle(2 * to + (h.idx() & 1)) : h;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const HalfedgeHandle src(2 * from + k), dst(2 * to + k);
+    m.set_vertex_handle(dst, m.to_vertex_handle(src));
+    m.set_face_handle(dst, m.face_handle(src));
+  }
+  for (int k = 0; k < 2; ++k) {
+    const HalfedgeHandle src(2 * from + k), dst(2 * to + k);
+    // set_next_halfedge_handle also sets the prev link of its second argument. Neither
+    // call writes to the old slots, so `src` keeps reading the original links.
+    m.set_next_halfedge_handle(dst, moved(m.next_halfedge_handle(src)));
+    m.set_next_halfedge_handle(moved(m.prev_halfedge_handle(src)), dst);
+    const VertexHandle start = m.to_vertex_handle(HalfedgeHandle(2 * to + (1 - k)));
+    if (m.halfedge_handle(start) == src) m.set_halfedge_handle(start, dst);
+    const FaceHandle f = m.face_handle(dst);
+    if (f.is_valid() && m.halfedge_handle(f) == src) m.set_halfedge_handle(f, dst);
+    for (size_t i = 0; i < m.n_hprops(); ++i) m._hprop(i).copy(src.idx(), dst.idx());
+  }
+  for (size_t i = 0; i < m.n_eprops(); ++i) m._eprop(i).copy(from, to);
+}
+
+// Closes the holes (sorted, distinct indices into [0, n)) by moving the last live element
+// into each hole below the new size; returns the new size.
+template <class Move>
+int fill_holes(int n, const std::vector<int>& holes, Move move) {
+  const int size = n - static_cast<int>(holes.size());
+  size_t back = holes.size();
+  int last = n - 1;
+  for (size_t i = 0; i < holes.size() && holes[i] < size; ++i) {
+    while (back > 0 && holes[back - 1] == last) --back, --last;
+    move(last, holes[i]);
+    --last;
+  }
+  return size;
+}
+
+void check_patch_indices(const Mesh& base, const TextPatch& patch) {
+  GEOTEXT_ASSERT(patch.base_vertex_count == static_cast<int>(base.n_vertices()),
+                 "apply_patch: the patch was built on a mesh with " +
+                     std::to_string(patch.base_vertex_count) + " vertices, this one has " +
+                     std::to_string(base.n_vertices()));
+  const int nf = static_cast<int>(base.n_faces());
+  for (int f : patch.replaced_faces)
+    GEOTEXT_ASSERT(f >= 0 && f < nf, "apply_patch: replaced face out of range");
+  const int nv = patch.base_vertex_count + static_cast<int>(patch.vertices.size());
+  for (const auto& t : patch.faces)
+    for (int v : t) GEOTEXT_ASSERT(v >= 0 && v < nv, "apply_patch: bad patch vertex");
+}
+
+}  // namespace
 
 Mesh apply_patch(const Mesh& base, const TextPatch& patch, std::vector<bool>* text_faces) {
   Mesh out;
@@ -15,51 +113,72 @@ Mesh apply_patch(const Mesh& base, const TextPatch& patch, std::vector<bool>* te
 }
 
 void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out, std::vector<bool>* text_faces) {
-  GEOTEXT_ASSERT(patch.text_only || patch.base_vertex_count == static_cast<int>(base.n_vertices()),
-                 "apply_patch: the patch was built on a mesh with " +
-                     std::to_string(patch.base_vertex_count) + " vertices, this one has " +
-                     std::to_string(base.n_vertices()));
   if (patch.text_only) {
     if (text_faces) text_faces->assign(patch.faces.size(), true);
     patch_to_mesh(patch, out);
     return;
   }
-  const int nb = patch.base_vertex_count;
+  check_patch_indices(base, patch);
   const int nf = static_cast<int>(base.n_faces());
-  std::vector<uint8_t> replaced(nf, 0);
-  for (int f : patch.replaced_faces) {
-    GEOTEXT_ASSERT(f >= 0 && f < nf, "apply_patch: replaced face out of range");
-    replaced[f] = 1;
-  }
-  std::vector<int> remap(nb + patch.vertices.size(), -1);
-  for (int f = 0; f < nf; ++f) {
-    if (replaced[f]) continue;
-    for (int v : face_corners(base, OpenMesh::FaceHandle(f))) remap[v] = 0;
-  }
-  for (const auto& t : patch.faces)
-    for (int v : t) {
-      GEOTEXT_ASSERT(v >= 0 && v < static_cast<int>(remap.size()), "apply_patch: bad patch vertex");
-      remap[v] = 0;
-    }
+  std::vector<int> replaced = patch.replaced_faces;
+  std::sort(replaced.begin(), replaced.end());
+  replaced.erase(std::unique(replaced.begin(), replaced.end()), replaced.end());
+
+  // Reserve first so that neither the copy nor the additions reallocate (OpenMesh's own
+  // assignment clones the property arrays at their exact size, and the first added vertex
+  // would then copy them all again).
   out.clear();
-  size_t out_faces = nf - patch.replaced_faces.size() + patch.faces.size();
-  out.reserve(remap.size(), out_faces * 3 / 2 + 16, out_faces);
-  for (size_t v = 0; v < remap.size(); ++v) {
-    if (remap[v] < 0) continue;
-    Vec3 p = static_cast<int>(v) < nb ? point(base, static_cast<int>(v)) : patch.vertices[v - nb];
-    remap[v] = out.add_vertex(to_om(p)).idx();
-  }
-  if (text_faces) text_faces->clear();
-  auto add = [&](const std::array<int, 3>& t, bool text) {
-    auto f = out.add_face(OpenMesh::VertexHandle(remap[t[0]]), OpenMesh::VertexHandle(remap[t[1]]),
-                          OpenMesh::VertexHandle(remap[t[2]]));
-    GEOTEXT_ASSERT(f.is_valid(), "apply_patch: a face could not be stitched (non-manifold patch)");
-    if (text_faces) text_faces->push_back(text);
+  const size_t patch_edges = patch.faces.size() * 3 / 2 + 16;
+  out.reserve(base.n_vertices() + patch.vertices.size(), base.n_edges() + patch_edges,
+              base.n_faces() + patch.faces.size());
+  out.assign_connectivity(base);  // vertices, halfedges, faces and their status flags
+  out.property(out.points_pph()).data_vector() = base.property(base.points_pph()).data_vector();
+
+  // The edges that can lose both faces are among the replaced faces' edges.
+  std::vector<int> edge_holes;
+  edge_holes.reserve(3 * replaced.size());
+  for (int f : replaced)
+    for (auto h : out.fh_range(FaceHandle(f))) edge_holes.push_back(h.edge().idx());
+  for (int f : replaced) out.delete_face(FaceHandle(f), false);
+
+  auto fail = [&](const std::string& what) {
+    out.clear();
+    GEOTEXT_ASSERT(false, what);
   };
-  for (int f = 0; f < nf; ++f)
-    if (!replaced[f]) add(face_corners(base, OpenMesh::FaceHandle(f)), false);
-  for (size_t i = 0; i < patch.faces.size(); ++i)
-    add(patch.faces[i], i < patch.face_is_text.size() && patch.face_is_text[i]);
+  for (const Vec3& p : patch.vertices) out.add_vertex(to_om(p));  // patch index == mesh index
+  for (const auto& t : patch.faces) {
+    auto f = out.add_face(VertexHandle(t[0]), VertexHandle(t[1]), VertexHandle(t[2]));
+    if (!f.is_valid()) fail("apply_patch: a face could not be stitched (non-manifold patch)");
+  }
+
+  std::sort(edge_holes.begin(), edge_holes.end());
+  edge_holes.erase(std::unique(edge_holes.begin(), edge_holes.end()), edge_holes.end());
+  edge_holes.erase(std::remove_if(edge_holes.begin(), edge_holes.end(),
+                                  [&](int e) { return !out.status(EdgeHandle(e)).deleted(); }),
+                   edge_holes.end());
+  // Every vertex no face uses is dropped: the replaced region's interior, vertices the base
+  // already had unused, and patch vertices no patch face names.
+  std::vector<int> vertex_holes;
+  for (int v = 0; v < static_cast<int>(out.n_vertices()); ++v)
+    if (!out.halfedge_handle(VertexHandle(v)).is_valid()) vertex_holes.push_back(v);
+
+  std::vector<uint8_t> is_text(out.n_faces(), 0);
+  for (size_t i = 0; i < patch.faces.size() && i < patch.face_is_text.size(); ++i)
+    is_text[nf + i] = patch.face_is_text[i] != 0;
+
+  // Faces first, then vertices, then edges: each pass only follows links the earlier
+  // passes have already made consistent.
+  const int new_nf = fill_holes(static_cast<int>(out.n_faces()), replaced, [&](int from, int to) {
+    move_face(out, from, to);
+    is_text[to] = is_text[from];
+  });
+  const int new_nv = fill_holes(static_cast<int>(out.n_vertices()), vertex_holes,
+                                [&](int from, int to) { move_vertex(out, from, to); });
+  const int new_ne = fill_holes(static_cast<int>(out.n_edges()), edge_holes,
+                                [&](int from, int to) { move_edge(out, from, to); });
+  out.resize(new_nv, new_ne, new_nf);
+
+  if (text_faces) text_faces->assign(is_text.begin(), is_text.begin() + new_nf);
 }
 
 Mesh patch_to_mesh(const TextPatch& patch) {
