@@ -19,7 +19,9 @@ add_custom_command(
   COMMENT "Embedding GLSL shaders"
   VERBATIM)
 if(NOT GEOTEXT_BUILD_EDITOR)
+  # A CLI-only build (servers, CI without GL): no window, no shaders, no GL libraries.
   set(embedded_shaders "")
+  set(gui_sources "")
 endif()
 
 add_executable(geotext main.cpp ${cli_sources} ${gui_sources} ${app_sources} ${embedded_shaders})
@@ -27,8 +29,9 @@ target_link_libraries(geotext PRIVATE geotext_core geotext_warnings)
 target_include_directories(geotext PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(geotext PRIVATE GEOTEXT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 if(GEOTEXT_BUILD_EDITOR)
-  # Debian builds libimgui.a against the shared libstb (stb_truetype), which it does not
-  # link itself; our PNG writer uses the stb headers too.
-  target_link_libraries(geotext PRIVATE geotext_imgui PkgConfig::EPOXY ${IMGUI_LIBRARY} stb)
+  target_link_libraries(geotext PRIVATE geotext_imgui PkgConfig::EPOXY)
+  target_compile_definitions(geotext PRIVATE GEOTEXT_WITH_EDITOR=1)
+else()
+  target_compile_definitions(geotext PRIVATE GEOTEXT_WITH_EDITOR=0)
 endif()
 set_target_properties(geotext PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -8,7 +8,9 @@
 
 #include "core/base/errors.h"
 #include "editor/cli/verb.h"
+#if GEOTEXT_WITH_EDITOR
 #include "editor/gui/run_editor.h"
+#endif
 
 namespace {
 
@@ -45,7 +47,13 @@ int main(int argc, char** argv) {
         print_usage(stderr);
         return 1;
       }
+#if GEOTEXT_WITH_EDITOR
       return geotext::gui::run_editor(tokens);
+#else
+      throw geotext::InputError(
+          "this geotext was built without the editor (GEOTEXT_BUILD_EDITOR=OFF): run a verb "
+          "(`geotext --help` lists them) or rebuild with -DGEOTEXT_BUILD_EDITOR=ON");
+#endif
     }
     geotext::cli::Args args(verb->name, {tokens.begin() + 1, tokens.end()});
     if (args.help_requested()) {

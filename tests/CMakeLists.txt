@@ -10,7 +10,8 @@ target_include_directories(geotext_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(geotext_test_support PUBLIC
   GEOTEXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   GEOTEXT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
-  GEOTEXT_BINARY="$<TARGET_FILE:geotext>")
+  GEOTEXT_BINARY="$<TARGET_FILE:geotext>"
+  GEOTEXT_WITH_EDITOR=$<BOOL:${GEOTEXT_BUILD_EDITOR}>)
 
 # geotext_test_suite(NAME DIR LIBS...): every *_test.cpp under DIR becomes one executable.
 function(geotext_test_suite name dir)
@@ -31,12 +32,13 @@ geotext_test_suite(geotext_cli_tests cli)
 if(TARGET geotext_cli_tests)
   add_dependencies(geotext_cli_tests geotext)
 endif()
+# The editor's logic (editor/app) is GL-free, so its tests run in a CLI-only build too.
+file(GLOB editor_logic CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/editor/app/*.cpp)
+geotext_test_suite(geotext_editor_tests editor)
+if(TARGET geotext_editor_tests)
+  target_sources(geotext_editor_tests PRIVATE ${editor_logic})
+endif()
 if(GEOTEXT_BUILD_EDITOR)
-  file(GLOB editor_logic CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/editor/app/*.cpp)
-  geotext_test_suite(geotext_editor_tests editor)
-  if(TARGET geotext_editor_tests)
-    target_sources(geotext_editor_tests PRIVATE ${editor_logic})
-  endif()
   # Real input under Xvfb with xdotool; exit code 77 = skipped (tools not installed).
   add_test(NAME gui.xdotool_three_points
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/xdotool_test.sh $<TARGET_FILE:geotext>)

@@ -70,6 +70,7 @@ fs::path sphere_project(const fs::path& dir, double offset) {
 }
 
 TEST(Screenshot, EmbossedTextHasTheTextColourAndTheModelIsShaded) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   fs::path dir = test::make_temp_dir("screenshot");
   fs::path project = sphere_project(dir, 0.04);
@@ -104,6 +105,7 @@ TEST(Screenshot, EmbossedTextHasTheTextColourAndTheModelIsShaded) {
 }
 
 TEST(Screenshot, WithoutTextThereAreNoTextPixels) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   fs::path dir = test::make_temp_dir("screenshot_plain");
   Mesh sphere = make_icosphere({.radius = 1.0, .subdivisions = 3});
@@ -123,9 +125,18 @@ TEST(Screenshot, WithoutTextThereAreNoTextPixels) {
 }
 
 TEST(Screenshot, BadSizeIsAnInputError) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
   auto r = test::run_geotext("--screenshot /tmp/x.png --size 12by4");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+}
+
+// A CLI-only build says what it is instead of failing obscurely.
+TEST(Screenshot, ACliOnlyBuildSaysItHasNoEditor) {
+  if (GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built with the editor";
+  auto r = test::run_geotext("--screenshot /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("GEOTEXT_BUILD_EDITOR=OFF"), std::string::npos) << r.err;
 }
 
 }  // namespace
