@@ -37,6 +37,18 @@ int whole(double v, const std::string& what) {
   return static_cast<int>(v);
 }
 
+// Cylinders and cones share their options (both are revolved n-gons with rings and caps).
+template <class Options>
+Options read_revolved(Args& args, Options o) {
+  o.radius = args.number("--radius", o.radius);
+  o.height = args.number("--height", o.height);
+  o.segments = args.integer("--segments", o.segments);
+  o.rings = args.integer("--rings", o.rings);
+  o.cap_rings = args.integer("--cap-rings", o.cap_rings);
+  o.capped = !args.flag("--open");
+  return o;
+}
+
 int run_make_mesh(Args& args) {
   // The shape is taken by name wherever it stands, so an option's value is never
   // mistaken for it.
@@ -83,14 +95,7 @@ int run_make_mesh(Args& args) {
     o.seed = static_cast<uint32_t>(args.integer("--seed", static_cast<int>(o.seed)));
     mesh = make_plane(o);
   } else if (s == "cylinder") {
-    CylinderOptions o;
-    o.radius = args.number("--radius", o.radius);
-    o.height = args.number("--height", o.height);
-    o.segments = args.integer("--segments", o.segments);
-    o.rings = args.integer("--rings", o.rings);
-    o.cap_rings = args.integer("--cap-rings", o.cap_rings);
-    o.capped = !args.flag("--open");
-    mesh = make_cylinder(o);
+    mesh = make_cylinder(read_revolved(args, CylinderOptions{}));
   } else if (s == "sphere" || s == "icosphere") {
     IcosphereOptions o;
     o.radius = args.number("--radius", o.radius);
@@ -103,14 +108,7 @@ int run_make_mesh(Args& args) {
     o.rings = args.integer("--rings", o.rings);
     mesh = make_uv_sphere(o);
   } else if (s == "cone") {
-    ConeOptions o;
-    o.radius = args.number("--radius", o.radius);
-    o.height = args.number("--height", o.height);
-    o.segments = args.integer("--segments", o.segments);
-    o.rings = args.integer("--rings", o.rings);
-    o.cap_rings = args.integer("--cap-rings", o.cap_rings);
-    o.capped = !args.flag("--open");
-    mesh = make_cone(o);
+    mesh = make_cone(read_revolved(args, ConeOptions{}));
   } else if (s == "torus") {
     TorusOptions o;
     o.major_radius = args.number("--major", o.major_radius);

@@ -13,6 +13,7 @@
 
 #include <CGAL/boost/graph/helpers.h>
 
+#include "core/base/timing.h"
 #include "core/curve/placement_curve.h"
 #include "core/font/shape_text.h"
 #include "core/project/pipeline.h"
@@ -21,12 +22,7 @@
 namespace geotext::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using nlohmann::json;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 // CPU time of the whole process (every thread), ms: unlike wall-clock time it barely moves
 // when other jobs share the machine, so it is recorded beside the wall-clock stages.

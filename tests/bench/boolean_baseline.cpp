@@ -11,6 +11,7 @@
 #include <CGAL/boost/graph/helpers.h>
 
 #include "core/base/errors.h"
+#include "core/base/timing.h"
 
 namespace geotext::bench {
 namespace {
@@ -23,10 +24,6 @@ using Fb = CGAL::Constrained_triangulation_face_base_2<
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 // Exact predicates; crossing constraints (overlapping contours) get constructed points.
 using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // One closed polyline per contour, em units, first point not repeated at the end.
 using Polyline = std::vector<Vec2>;
@@ -114,7 +111,7 @@ TextSolid make_text_solid(const GlyphRun& run, const BooleanBaselineOptions& opt
   };
 
   TextSolid solid;
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   std::vector<Cdt> cdts;
   for (const ShapedGlyph& glyph : run.glyphs) {
     const std::vector<Polyline> lines = flatten_glyph(glyph, std::max(1, opt.samples));
@@ -138,7 +135,7 @@ TextSolid make_text_solid(const GlyphRun& run, const BooleanBaselineOptions& opt
   }
   solid.outline_ms = ms_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   BaselineMesh& m = solid.mesh;
   std::vector<BaselineMesh::Vertex_index> low, high;
   auto index_of = [&](Cdt::Vertex_handle v) {
@@ -191,7 +188,7 @@ BooleanBaselineResult run_boolean_baseline(BaselineMesh& model, bool model_close
     r.status = "solid not closed";
     return r;
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   bool done = false;
   try {
     const auto np = CGAL::parameters::throw_on_self_intersection(true);
