@@ -79,6 +79,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                  "build_text: the MeshGeometry was made from another mesh");
 
   // 1. Cut.
+  throw_if_cancelled(opt.cancel);
   auto t0 = Clock::now();
   CutOverlay overlay = embed_contours(mesh, contours, opt.cut);
   rep.ms_cut = ms_since(t0);
@@ -90,6 +91,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   rep.crossing_points = overlay.stats.crossing_points;
 
   // 2. Label.
+  throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
   TextRegion region = label_winding(mesh, overlay, contours, opt.label);
   rep.ms_label = ms_since(t0);
@@ -102,6 +104,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   if (!region.winding_consistent) {
     std::set<int> glyphs;
     for (int c : region.inconsistent_contours) glyphs.insert(contours[c]->glyph);
+    rep.inconsistent_glyphs.assign(glyphs.begin(), glyphs.end());
     std::string names;
     for (int g : glyphs) names += (names.empty() ? "" : ", ") + glyph_name(text, g);
     rep.warnings.push_back("the outlines of " + (names.empty() ? std::string("the text") : names) +
@@ -114,6 +117,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   };
 
   // 3. Offset and stitch.
+  throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
   const int R = static_cast<int>(region.triangles.size());
   const int nb = static_cast<int>(mesh.n_vertices());
@@ -158,8 +162,9 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
     }
     for (auto& [p, n] : piece_normal) n = glm::length(n) > 0 ? glm::normalize(n) : Vec3(0, 0, 1);
   }
-  auto new_vertex = [&](const Vec3& p) {
+  auto new_vertex = [&](const Vec3& p, const Vec3& n) {
     patch.vertices.push_back(p);
+    patch.vertex_normals.push_back(n);
     return nb + static_cast<int>(patch.vertices.size()) - 1;
   };
   // Region vertex -> patch vertex at its place on the surface (base vertices keep their index).
@@ -167,11 +172,18 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   auto surface_index = [&](int v) {
     if (at_surface[v] < 0) {
       const CutVertex& cv = region.vertices[v];
-      at_surface[v] = (!opt.text_only && cv.kind == CutVertexKind::Vertex) ? cv.base_vertex : new_vertex(cv.position);
+      at_surface[v] = (!opt.text_only && cv.kind == CutVertexKind::Vertex)
+                          ? cv.base_vertex
+                          : new_vertex(cv.position, vertex_normal[v]);
     }
     return at_surface[v];
   };
-  // Fan class -> patch vertices: on the surface (text-only) and offset.
+  // Fan class -> patch vertices: on the surface (text-only) and offset. Shading normals: an
+  // offset copy keeps its source's normal, since moving along the normals (or translating,
+  // GlyphAverage) gives a surface with the same normals at corresponding points; on a
+  // text-only solid the side facing into the base (the bottom) takes the negated one.
+  const double top_sign = opt.text_only && d < 0 ? -1.0 : 1.0;
+  const double low_sign = opt.text_only && d > 0 ? -1.0 : 1.0;
   std::unordered_map<int, int> fan_surface, fan_offset;
   auto corner_of = [&](int tri, int k) { return fans.find(3 * tri + k); };
   auto offset_index = [&](int tri, int k) {
@@ -180,45 +192,48 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
     if (it != fan_offset.end()) return it->second;
     int v = region.triangles[tri][k];
     Vec3 n = opt.normals == OffsetNormals::GlyphAverage ? piece_normal[pieces.find(tri)] : vertex_normal[v];
-    return fan_offset[c] = new_vertex(pos(v) + d * n);
+    return fan_offset[c] = new_vertex(pos(v) + d * n, top_sign * vertex_normal[v]);
   };
   auto surface_fan_index = [&](int tri, int k) {
     if (!opt.text_only) return surface_index(region.triangles[tri][k]);
     int c = corner_of(tri, k);
     auto it = fan_surface.find(c);
     if (it != fan_surface.end()) return it->second;
-    return fan_surface[c] = new_vertex(pos(region.triangles[tri][k]));
+    int v = region.triangles[tri][k];
+    return fan_surface[c] = new_vertex(pos(v), low_sign * vertex_normal[v]);
   };
   auto slot = [&](int tri, int v) {
     const auto& t = region.triangles[tri];
     return t[0] == v ? 0 : t[1] == v ? 1 : 2;
   };
-  auto add_face = [&](int a, int b, int c, bool is_text) {
+  auto add_face = [&](int a, int b, int c, PatchFaceKind kind) {
     patch.faces.push_back({a, b, c});
-    patch.face_is_text.push_back(is_text);
+    patch.face_is_text.push_back(kind != PatchFaceKind::Surface);
+    patch.face_kind.push_back(kind);
   };
   for (int i = 0; i < R; ++i) {
     const auto& t = region.triangles[i];
     if (!region.inside[i]) {
-      if (!opt.text_only) add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), false);
+      if (!opt.text_only)
+        add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Surface);
       continue;
     }
     rep.text_area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
     if (d == 0) {
-      add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), true);
+      add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Top);
       continue;
     }
     std::array<int, 3> top{offset_index(i, 0), offset_index(i, 1), offset_index(i, 2)};
     if (!opt.text_only) {
-      add_face(top[0], top[1], top[2], true);
+      add_face(top[0], top[1], top[2], PatchFaceKind::Top);
       continue;
     }
     std::array<int, 3> low{surface_fan_index(i, 0), surface_fan_index(i, 1), surface_fan_index(i, 2)};
     // The solid spans the surface and its offset; the outer side keeps the base orientation.
     const auto& up = d > 0 ? top : low;
     const auto& down = d > 0 ? low : top;
-    add_face(up[0], up[1], up[2], true);
-    add_face(down[0], down[2], down[1], true);
+    add_face(up[0], up[1], up[2], PatchFaceKind::Top);
+    add_face(down[0], down[2], down[1], PatchFaceKind::Bottom);
   }
   if (d != 0) {
     for (size_t e = 0; e < region.boundary_edges.size(); ++e) {
@@ -230,8 +245,8 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
       int a = surface_fan_index(tri, ku), b = surface_fan_index(tri, kv);
       int a2 = offset_index(tri, ku), b2 = offset_index(tri, kv);
       if (opt.text_only && d < 0) std::swap(a, a2), std::swap(b, b2);
-      add_face(a, b, b2, true);
-      add_face(a, b2, a2, true);
+      add_face(a, b, b2, PatchFaceKind::Wall);
+      add_face(a, b2, a2, PatchFaceKind::Wall);
       rep.wall_faces += 2;
     }
   }
@@ -239,6 +254,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   rep.ms_offset = ms_since(t0);
 
   // 4. Checks.
+  throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
   if (d != 0) {
     std::map<int, int> folded_by_glyph;
@@ -283,6 +299,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   rep.volume_change = patch_volume_change(mesh, patch);
   rep.ms_checks = ms_since(t0);
   if (opt.check_self_intersections) {
+    throw_if_cancelled(opt.cancel);
     t0 = Clock::now();
     rep.self_intersections = count_patch_self_intersections(mesh, patch, opt.query);
     if (rep.self_intersections > 0)

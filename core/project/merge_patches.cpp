@@ -14,6 +14,13 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
   out.base_vertex_count = patches[0]->base_vertex_count;
   out.text_only = patches[0]->text_only;
   std::unordered_map<int, size_t> owner;  // replaced base face -> patch index
+  // The shading fields are optional (a patch made by hand may lack them); the merge keeps
+  // them only when every input has them, so they stay aligned with vertices and faces.
+  bool normals = true, kinds = true;
+  for (const TextPatch* p : patches) {
+    normals = normals && p->vertex_normals.size() == p->vertices.size();
+    kinds = kinds && p->face_kind.size() == p->faces.size();
+  }
   for (size_t i = 0; i < patches.size(); ++i) {
     const TextPatch& p = *patches[i];
     GEOTEXT_ASSERT(p.base_vertex_count == out.base_vertex_count,
@@ -39,6 +46,9 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
       out.faces.push_back(g);
     }
     out.face_is_text.insert(out.face_is_text.end(), p.face_is_text.begin(), p.face_is_text.end());
+    if (normals)
+      out.vertex_normals.insert(out.vertex_normals.end(), p.vertex_normals.begin(), p.vertex_normals.end());
+    if (kinds) out.face_kind.insert(out.face_kind.end(), p.face_kind.begin(), p.face_kind.end());
     out.replaced_faces.insert(out.replaced_faces.end(), p.replaced_faces.begin(),
                               p.replaced_faces.end());
     out.text_only = out.text_only && p.text_only;

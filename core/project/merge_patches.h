@@ -11,7 +11,8 @@ namespace geotext {
 
 // Concatenates the patches (new vertices renumbered, replaced faces united). Throws
 // InputError "items[0] and items[2] overlap ..." when two patches replace a common base
-// face. All patches must come from the same base (same base_vertex_count).
+// face. All patches must come from the same base (same base_vertex_count). vertex_normals
+// and face_kind are carried along when every patch has them, and left empty otherwise.
 TextPatch merge_patches(const std::vector<const TextPatch*>& patches);
 
 }  // namespace geotext

@@ -80,25 +80,20 @@ void SceneRenderer::set_patch(const TextPatch& patch, const MeshGeometry& geom) 
     return v < patch.base_vertex_count ? geom.positions[v]
                                        : patch.vertices[v - patch.base_vertex_count];
   };
-  // Flat triangles (the fragment shader takes face normals from derivatives); text faces
-  // first so the two colours are two draw calls.
+  // Unindexed triangles, text faces first so the two colours are two draw calls. The
+  // normals (core/build/text_patch.h) make the surface around the text and the text tops
+  // shade smoothly, exactly like the base, with a crease at the walls, which carry their
+  // face normal.
+  const std::vector<Vec3> normals = patch_corner_normals(patch, geom.positions, geom.vertex_normals);
   std::vector<MeshVertex> verts;
   verts.reserve(patch.faces.size() * 3);
+  patch_text_verts_ = 0;  // a new patch replaces the last one without clear_patch()
   for (int pass = 1; pass >= 0; --pass)
     for (size_t f = 0; f < patch.faces.size(); ++f) {
       bool is_text = f < patch.face_is_text.size() && patch.face_is_text[f];
       if (static_cast<int>(is_text) != pass) continue;
-      const auto& c = patch.faces[f];
-      Vec3 a = pos(c[0]), b = pos(c[1]), d = pos(c[2]);
-      glm::vec3 n(glm::normalize(glm::cross(b - a, d - a)));
-      // Surface faces around the text shade like the base: base vertices keep their
-      // smooth normals; new cut vertices take the face normal.
-      for (int k = 0; k < 3; ++k) {
-        int v = c[k];
-        bool smooth = !is_text && v < patch.base_vertex_count &&
-                      static_cast<size_t>(v) < geom.vertex_normals.size();
-        verts.push_back({glm::vec3(pos(v)), smooth ? glm::vec3(geom.vertex_normals[v]) : n});
-      }
+      for (int k = 0; k < 3; ++k)
+        verts.push_back({glm::vec3(pos(patch.faces[f][k])), glm::vec3(normals[3 * f + k])});
       if (pass == 1) patch_text_verts_ += 3;
     }
   patch_base_verts_ = static_cast<GLsizei>(verts.size()) - patch_text_verts_;
@@ -166,12 +161,10 @@ void SceneRenderer::draw(const editor::Camera& cam, int width, int height,
     draw_base(patch_on);
   }
   if (patch_on) {
-    mesh_prog_.set("u_flat", 1);
     glBindVertexArray(patch_vao_);
     mesh_prog_.set("u_color", s.text_color);
     if (patch_text_verts_) glDrawArrays(GL_TRIANGLES, 0, patch_text_verts_);
     mesh_prog_.set("u_color", s.base_color);
-    mesh_prog_.set("u_flat", s.flat ? 1 : 0);
     if (patch_base_verts_) glDrawArrays(GL_TRIANGLES, patch_text_verts_, patch_base_verts_);
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
