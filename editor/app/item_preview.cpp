@@ -1,7 +1,5 @@
 #include "editor/app/item_preview.h"
 
-#include <chrono>
-
 #include "core/base/errors.h"
 #include "core/base/timing.h"
 #include "core/font/shape_text.h"
@@ -10,7 +8,7 @@
 
 namespace geotext::editor {
 
-ItemPreview preview_item(const PipelineMesh& mesh, const ProjectItem& item, FontCache& fonts) {
+ItemPreview preview_curve(const PipelineMesh& mesh, const ProjectItem& item) {
   ItemPreview p;
   const size_t need = item.closed ? 3 : 2;
   if (item.curve.size() < need) return p;
@@ -18,6 +16,7 @@ ItemPreview preview_item(const PipelineMesh& mesh, const ProjectItem& item, Font
   try {
     SnapCurveResult snapped = snap_curve_points(mesh.geometry, mesh.query, item.curve);
     std::vector<SurfacePoint> pts;
+    pts.reserve(snapped.points.size());
     for (const SnappedPoint& s : snapped.points) pts.push_back(s.point);
     CurveOptions co;
     co.closed = item.closed;
@@ -25,22 +24,48 @@ ItemPreview preview_item(const PipelineMesh& mesh, const ProjectItem& item, Font
     p.has_curve = true;
   } catch (const InputError& e) {
     p.error = e.what();
-    return p;
   }
   p.curve_ms = ms_since(t0);
-  if (item.text.empty()) return p;
-  t0 = Clock::now();
+  return p;
+}
+
+ShapeOptions preview_shape_options() {
+  ShapeOptions so;
+  so.allow_missing = true;
+  return so;
+}
+
+void preview_layout(const PipelineMesh& mesh, const ProjectItem& item, const GlyphRun& run,
+                    ItemPreview& p) {
+  GEOTEXT_ASSERT(p.has_curve, "preview_layout needs the item's curve");
+  p.text = MappedText();
+  p.has_text = false;
+  p.error.clear();
+  auto t0 = Clock::now();
   try {
-    Font font = fonts.get(item.font);
-    ShapeOptions so;
-    so.allow_missing = true;  // shown as a warning while editing, refused by the build
-    GlyphRun run = shape_text(font, item.text, so);
     p.text = layout_text(mesh.geometry, p.curve, run, layout_options(item));
     p.has_text = true;
   } catch (const InputError& e) {
     p.error = e.what();
   }
   p.layout_ms = ms_since(t0);
+}
+
+ItemPreview preview_item(const PipelineMesh& mesh, const ProjectItem& item, FontCache& fonts) {
+  ItemPreview p = preview_curve(mesh, item);
+  if (!p.has_curve || item.text.empty()) return p;
+  auto t0 = Clock::now();
+  GlyphRun run;
+  try {
+    run = shape_text(fonts.get(item.font), item.text, preview_shape_options());
+  } catch (const InputError& e) {
+    p.error = e.what();
+    p.layout_ms = ms_since(t0);
+    return p;
+  }
+  const double shape_ms = ms_since(t0);
+  preview_layout(mesh, item, run, p);
+  p.layout_ms += shape_ms;
   return p;
 }
 

@@ -43,8 +43,6 @@ LoadedScene load_scene(const fs::path& path) {
   return s;
 }
 
-glm::vec4 rgba(float r, float g, float b, float a = 1.0f) { return {r, g, b, a}; }
-
 }  // namespace
 
 EditorApp::EditorApp(GLFWwindow* window, bool interactive)
@@ -53,6 +51,7 @@ EditorApp::EditorApp(GLFWwindow* window, bool interactive)
   if (interactive_) {
     autosave_ = std::make_unique<editor::Autosaver>(editor::default_recovery_path(), 3.0);
     load_recent();
+    frame_log_ = editor::FrameLog::from_env();
   }
 }
 
@@ -88,9 +87,7 @@ void EditorApp::adopt(LoadedScene scene) {
   mesh_ = std::move(scene.mesh);
   renderer_->set_mesh(mesh_->geometry);
   doc_.reset(std::move(scene.project), scene.project_file, scene.unsaved);
-  previews_.clear();
-  preview_inputs_.clear();
-  preview_valid_.clear();
+  live_.clear();
   offset_range_.clear();
   have_result_ = false;
   build_error_.clear();
@@ -126,33 +123,15 @@ void EditorApp::adopt(LoadedScene scene) {
 }
 
 std::vector<ProjectItem> EditorApp::buildable_items(std::vector<size_t>* index) const {
-  std::vector<ProjectItem> out;
-  const auto& items = doc_.project().items;
-  for (size_t i = 0; i < items.size(); ++i) {
-    bool ok = i < previews_.size() && previews_[i].has_text && previews_[i].error.empty() &&
-              previews_[i].text.missing.empty();
-    if (!ok) continue;
-    out.push_back(items[i]);
-    if (index) index->push_back(i);
-  }
-  return out;
+  return editor::buildable_items(doc_.project().items, previews_, index);
 }
 
 void EditorApp::update_previews() {
   if (!mesh_) return;
   const auto& items = doc_.project().items;
-  previews_.resize(items.size());
-  preview_inputs_.resize(items.size());
-  preview_valid_.resize(items.size(), false);
   offset_range_.resize(items.size(), 0.0);
-  for (size_t i = 0; i < items.size(); ++i) {
-    // Dirty propagation: only a curve or layout change re-runs the layout preview; an
-    // offset change goes straight to the build.
-    if (preview_valid_[i] && !editor::stage_changes(preview_inputs_[i], items[i]).layout) continue;
-    previews_[i] = editor::preview_item(*mesh_, items[i], fonts_);
-    preview_inputs_[i] = items[i];
-    preview_valid_[i] = true;
-  }
+  // Dirty propagation: only the stages an edit touched re-run (live_preview.h).
+  frame_record_.previews += live_.update(*mesh_, items);
 }
 
 void EditorApp::request_build() {
@@ -202,52 +181,25 @@ void EditorApp::settle() {
 void EditorApp::build_overlay() {
   overlay_.clear();
   if (!mesh_) return;
-  const MeshGeometry& geom = mesh_->geometry;
-  const auto& items = doc_.project().items;
-  for (size_t i = 0; i < items.size() && i < previews_.size(); ++i) {
-    const bool sel = i == selected_item_;
-    const editor::ItemPreview& pv = previews_[i];
-    if (toggles_.curve) {
-      if (pv.has_curve) {
-        overlay_.polyline(pv.curve.positions, pv.curve.closed,
-                          sel ? rgba(0.2f, 0.85f, 1.0f) : rgba(0.2f, 0.55f, 0.7f));
-      } else {
-        std::vector<Vec3> pts;
-        for (const auto& c : items[i].curve) pts.push_back(c.position);
-        overlay_.polyline(pts, false, rgba(0.6f, 0.6f, 0.6f));
-      }
-    }
-    if (pv.has_text) {
-      for (const MappedGlyph& g : pv.text.glyphs) {
-        if (toggles_.outlines)
-          for (const MappedContour& c : g.contours) {
-            std::vector<Vec3> pts;
-            pts.reserve(c.path.points.size());
-            for (const SurfacePoint& sp : c.path.points) pts.push_back(position(geom, sp));
-            overlay_.polyline(pts, true,
-                              c.winding > 0 ? rgba(1.0f, 0.9f, 0.2f) : rgba(0.9f, 0.6f, 1.0f));
-          }
-        if (toggles_.boxes) {
-          bool bad = g.colliding || g.self_intersecting;
-          for (int k = 0; k < 4; ++k)
-            overlay_.line(g.box[k], g.box[(k + 1) % 4],
-                          bad ? rgba(1, 0.2f, 0.2f) : rgba(1.0f, 0.3f, 0.8f));
-        }
-        if (toggles_.control_points)
-          for (const SurfacePoint& sp : g.control_points)
-            overlay_.small_points.push_back({glm::vec3(position(geom, sp)), rgba(1, 1, 1)});
-      }
-    }
-    for (size_t k = 0; k < items[i].curve.size() && interactive_; ++k) {
-      glm::vec4 c = !sel ? rgba(0.3f, 0.45f, 0.9f)
-                    : static_cast<int>(k) == selected_point_ ? rgba(1.0f, 0.25f, 0.2f)
-                    : static_cast<int>(k) == hover_point_    ? rgba(1.0f, 1.0f, 1.0f)
-                                                             : rgba(0.15f, 0.5f, 1.0f);
-      overlay_.large_points.push_back({glm::vec3(items[i].curve[k].position), c});
-    }
-  }
-  if (hover_ && hover_point_ < 0)
-    overlay_.small_points.push_back({glm::vec3(hover_->position), rgba(0.3f, 1.0f, 0.4f)});
+  editor::OverlayView view;
+  view.curve = toggles_.curve;
+  view.outlines = toggles_.outlines;
+  view.control_points = toggles_.control_points;
+  view.boxes = toggles_.boxes;
+  view.point_markers = interactive_;
+  view.selected_item = selected_item_;
+  view.selected_point = selected_point_;
+  view.hover_point = hover_point_;
+  if (hover_) view.hover = hover_->position;
+  editor::build_overlay_lines(mesh_->geometry, doc_.project().items, previews_, view,
+                              overlay_lines_);
+  auto copy = [](const std::vector<editor::OverlayVertex>& from, std::vector<Overlay::Vertex>& to) {
+    to.resize(from.size());
+    for (size_t i = 0; i < from.size(); ++i) to[i] = {from[i].p, from[i].c};
+  };
+  copy(overlay_lines_.lines, overlay_.lines);
+  copy(overlay_lines_.small_points, overlay_.small_points);
+  copy(overlay_lines_.large_points, overlay_.large_points);
 }
 
 std::optional<PickHit> EditorApp::pick_at(double x, double y) const {
@@ -499,6 +451,10 @@ void EditorApp::on_drop(const std::vector<std::string>& paths) {
 }
 
 void EditorApp::frame() {
+  // Phases for the frame log (frame_log.h): update, ui, draw, swap.
+  frame_record_ = {};
+  editor::PhaseTimer timer;
+  timer.start();
   glfwPollEvents();
   if (glfwWindowShouldClose(window_)) {
     glfwSetWindowShouldClose(window_, GLFW_FALSE);
@@ -507,11 +463,13 @@ void EditorApp::frame() {
   if (loading_.valid() &&
       loading_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
     adopt(loading_.get());
+  timer.lap(frame_record_.update);
 
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   draw_ui();
+  timer.lap(frame_record_.ui);
   if (!browser_.is_open() && !ask_quit_ && !recovery_offer_) {
     handle_mouse();
     handle_keys();
@@ -520,7 +478,9 @@ void EditorApp::frame() {
   request_build();
   take_build();
   build_overlay();
+  timer.lap(frame_record_.update);
   ImGui::Render();
+  timer.lap(frame_record_.ui);
 
   int fw = 0, fh = 0;
   glfwGetFramebufferSize(window_, &fw, &fh);
@@ -528,7 +488,9 @@ void EditorApp::frame() {
   renderer_->draw(camera_, fw, fh, render_, overlay_);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   if (ui_screenshot_) screenshot_ui();
+  timer.lap(frame_record_.draw);
   glfwSwapBuffers(window_);
+  timer.lap(frame_record_.swap);
   keys_.clear();
 
   if (autosave_) {
@@ -539,6 +501,14 @@ void EditorApp::frame() {
     } catch (const InputError& e) {
       message(std::string("autosave failed: ") + e.what(), true);
     }
+  }
+  if (frame_log_) {
+    timer.lap(frame_record_.update);
+    frame_record_.dragging = drag_point_ && dragged_;
+    frame_record_.loading = loading_.valid();
+    frame_record_.overlay_vertices =
+        overlay_.lines.size() + overlay_.small_points.size() + overlay_.large_points.size();
+    frame_log_->write(frame_record_);
   }
 }
 

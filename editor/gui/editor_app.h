@@ -18,7 +18,10 @@
 #include "editor/app/build_job.h"
 #include "editor/app/camera.h"
 #include "editor/app/document.h"
+#include "editor/app/frame_log.h"
 #include "editor/app/item_preview.h"
+#include "editor/app/live_preview.h"
+#include "editor/app/preview_overlay.h"
 #include "editor/gui/file_browser.h"
 #include "editor/gui/scene_renderer.h"
 
@@ -120,10 +123,11 @@ class EditorApp {
   double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;
   bool dragged_ = false, drag_point_ = false;
 
-  FontCache fonts_;  // UI thread's own (the build worker has another)
-  std::vector<editor::ItemPreview> previews_;
-  std::vector<ProjectItem> preview_inputs_;
-  std::vector<bool> preview_valid_;
+  editor::LivePreview live_;  // the layout previews, with the UI thread's own fonts
+  const std::vector<editor::ItemPreview>& previews_{live_.previews()};
+  editor::OverlayLines overlay_lines_;  // built GL-free, copied into overlay_
+  std::unique_ptr<editor::FrameLog> frame_log_;  // GEOTEXT_FRAME_LOG
+  editor::FrameRecord frame_record_;
   editor::BuildJob job_;
   uint64_t requested_revision_ = ~uint64_t(0);
   bool have_result_ = false;

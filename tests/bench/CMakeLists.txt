@@ -30,3 +30,11 @@ foreach(src ${bench_sources})
   target_link_libraries(${name} PRIVATE geotext_test_support benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+
+# The editor's UI-thread work per drag step (issue 6): the GL-free editor logic
+# (editor/app, as in geotext_editor_tests) and the paper benchmark's 346k model.
+if(TARGET editor_drag_bench)
+  file(GLOB editor_logic_for_bench CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/editor/app/*.cpp)
+  target_sources(editor_drag_bench PRIVATE ${editor_logic_for_bench})
+  target_link_libraries(editor_drag_bench PRIVATE geotext_bench_support)
+endif()
