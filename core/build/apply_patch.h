@@ -1,6 +1,6 @@
 // Turning a TextPatch into meshes: the output mesh (base minus the replaced faces plus the
-// patch) and the text-only solid. This is the final O(mesh) copy; everything before it costs
-// only the size of the text region.
+// patch) and the text-only solid. This is the final O(mesh) step, an array copy of the base;
+// everything before it costs only the size of the text region.
 #pragma once
 
 #include <vector>
@@ -10,9 +10,14 @@
 
 namespace geotext {
 
-// The output mesh: base faces not replaced (in base order), then the patch faces. Base
-// vertices no face uses any more are dropped. text_faces, when given, receives one flag per
-// output face (true = text top or wall). A patch built on another mesh throws AssertionError.
+// The output mesh: the base faces not replaced and the patch faces, over the vertices some
+// face uses (base vertices no face uses any more, and unused patch vertices, are dropped).
+// Order: every kept base face and vertex keeps its base index unless it is among the last
+// ones; the slots of replaced faces and dropped vertices are refilled with the last elements
+// (mostly patch faces and vertices), so indices are not "base, then patch". text_faces, when
+// given, receives one flag per output face (true = text top or wall) in the output's order.
+// Cost: a copy of the base's arrays plus the size of the patch. A patch built on another
+// mesh throws AssertionError; so does one that cannot be stitched (leaving `out` empty).
 Mesh apply_patch(const Mesh& base, const TextPatch& patch, std::vector<bool>* text_faces = nullptr);
 // The same, built straight into `out` (cleared first). OpenMesh meshes have no move
 // assignment, so a caller keeping the result in a field saves a whole-mesh copy this way.

@@ -1,6 +1,7 @@
 #include "core/project/check_output.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 
 namespace geotext {
@@ -80,10 +81,30 @@ TopologyCheck check_topology(const std::vector<std::array<int, 3>>& triangles, i
 }
 
 TopologyCheck check_topology(const Mesh& mesh) {
-  std::vector<std::array<int, 3>> triangles;
-  triangles.reserve(mesh.n_faces());
-  for (auto f : mesh.faces()) triangles.push_back(face_corners(mesh, f));
-  return check_topology(triangles, static_cast<int>(mesh.n_vertices()));
+  // A halfedge mesh holds no edge with three faces and no two neighbours that disagree in
+  // orientation, so those counts stay 0. A vertex with several fans has a boundary gap
+  // between each two of them: one outgoing boundary halfedge per gap.
+  TopologyCheck c;
+  UnionFind pieces(mesh.n_faces());
+  std::vector<uint8_t> gaps(mesh.n_vertices(), 0);
+  for (auto e : mesh.edges()) {
+    const auto f0 = mesh.face_handle(e.h0()), f1 = mesh.face_handle(e.h1());
+    if (f0.is_valid() && f1.is_valid()) {
+      pieces.join(f0.idx(), f1.idx());
+      continue;
+    }
+    if (!f0.is_valid() && !f1.is_valid()) continue;  // a dangling edge: no face, like the list
+    ++c.boundary_edges;
+    const int start = mesh.from_vertex_handle(f0.is_valid() ? e.h1() : e.h0()).idx();
+    if (gaps[start] < 2) ++gaps[start];
+  }
+  for (uint8_t g : gaps) c.non_manifold_vertices += g > 1;
+  for (auto f : mesh.faces()) c.components += pieces.find(f.idx()) == f.idx();
+  const bool has_faces = mesh.n_faces() > 0;
+  c.closed = has_faces && c.boundary_edges == 0;
+  c.manifold = c.non_manifold_vertices == 0;
+  c.oriented = true;
+  return c;
 }
 
 OutputCheck check_output(const Mesh& base, const Mesh& output) {

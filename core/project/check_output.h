@@ -25,7 +25,8 @@ struct TopologyCheck {
 
 // Checks the triangles (corner indices into [0, vertex_count)).
 TopologyCheck check_topology(const std::vector<std::array<int, 3>>& triangles, int vertex_count);
-// The same for an OpenMesh mesh (its faces in face_corners() order).
+// The same figures for an OpenMesh mesh, read off its halfedges in one pass (no sort): it
+// cannot hold a fin edge or a flipped neighbour, so those counts are 0 there.
 TopologyCheck check_topology(const Mesh& mesh);
 
 // The report's output check: the output's topology beside the base mesh's.

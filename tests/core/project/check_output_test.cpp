@@ -70,6 +70,31 @@ TEST(CheckTopology, ProceduralShapesAreClosedAndOpenPlaneIsNot) {
   EXPECT_TRUE(plane.oriented);
 }
 
+// The halfedge reading of a Mesh gives the figures of its triangle list.
+TEST(CheckTopology, MeshAndTriangleListAgree) {
+  Mesh bowtie;  // two triangles sharing only vertex 0: one vertex with two fans
+  for (int i = 0; i < 5; ++i) bowtie.add_vertex({double(i), double(i * i % 3), 0});
+  bowtie.add_face(OpenMesh::VertexHandle(0), OpenMesh::VertexHandle(1), OpenMesh::VertexHandle(2));
+  bowtie.add_face(OpenMesh::VertexHandle(0), OpenMesh::VertexHandle(3), OpenMesh::VertexHandle(4));
+  ASSERT_EQ(bowtie.n_faces(), 2u);
+  for (const Mesh& m : {make_icosphere({.radius = 1, .subdivisions = 2}), make_torus({}),
+                        make_plane({.res_x = 3, .res_y = 2}), bowtie}) {
+    Tris t;
+    for (auto f : m.faces()) t.push_back(face_corners(m, f));
+    TopologyCheck a = check_topology(m), b = check_topology(t, static_cast<int>(m.n_vertices()));
+    EXPECT_EQ(a.closed, b.closed);
+    EXPECT_EQ(a.manifold, b.manifold);
+    EXPECT_EQ(a.oriented, b.oriented);
+    EXPECT_EQ(a.boundary_edges, b.boundary_edges);
+    EXPECT_EQ(a.non_manifold_vertices, b.non_manifold_vertices);
+    EXPECT_EQ(a.components, b.components);
+  }
+  TopologyCheck c = check_topology(bowtie);
+  EXPECT_EQ(c.non_manifold_vertices, 1);
+  EXPECT_EQ(c.boundary_edges, 6);
+  EXPECT_EQ(c.components, 2);
+}
+
 TEST(MergePatches, RenumbersNewVerticesAndRefusesOverlap) {
   TextPatch a, b;
   a.base_vertex_count = b.base_vertex_count = 10;
