@@ -161,6 +161,7 @@ void SceneRenderer::draw(const editor::Camera& cam, int width, int height,
     draw_base(patch_on);
   }
   if (patch_on) {
+    mesh_prog_.set("u_flat", s.flat ? 1 : 0);  // walls carry face normals, so smooth is right
     glBindVertexArray(patch_vao_);
     mesh_prog_.set("u_color", s.text_color);
     if (patch_text_verts_) glDrawArrays(GL_TRIANGLES, 0, patch_text_verts_);
