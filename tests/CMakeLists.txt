@@ -48,6 +48,13 @@ if(GEOTEXT_BUILD_EDITOR)
   add_test(NAME gui.workflow
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/workflow_test.sh $<TARGET_FILE:geotext>)
   set_tests_properties(gui.workflow PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+  # Opening a mesh by drag-and-drop (an XDND source in python3-xlib) and through the
+  # File > Open browser (typed path, extension filter, Ctrl+O).
+  add_test(NAME gui.drop
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/drop_test.sh $<TARGET_FILE:geotext>)
+  add_test(NAME gui.file_dialog
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/file_dialog_test.sh $<TARGET_FILE:geotext>)
+  set_tests_properties(gui.drop gui.file_dialog PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
 endif()
 
 if(GEOTEXT_BUILD_BENCH)

@@ -160,7 +160,8 @@ def drop(d, target_id, x, y, path):
             ev.requestor.send_event(reply, event_mask=X.NoEventMask)
             d.flush()
         elif ev.type == X.ClientMessage and ev.client_type == atom("XdndFinished"):
-            if version >= 5 and not ev.data[1][1] & 1:
+            # The spec's "accepted" is bit 0; GLFW sends the byte count it read there.
+            if version >= 5 and ev.data[1][1] == 0:
                 sys.exit("drop: the editor finished without accepting the drop")
             return 0
 

@@ -1,0 +1,36 @@
+#!/bin/bash
+# Drag-and-drop by real input (issue 6, "open a mesh ... by drag-and-drop"): under Xvfb the
+# editor shows the bunny; the pointer moves over the 3D view and xhelper.py drops
+# "my sphere.obj" there as a file manager would (XDND: Enter, Position, Status, Drop, the
+# XdndSelection request for text/uri-list, Finished; the name's space goes %20-escaped).
+# The editor must open the sphere: a click then lands on it, and the recovery file names
+# the sphere as its mesh.
+# Usage: drop_test.sh PATH/TO/geotext. Exits 77 (skipped) without xvfb-run, xdotool or
+# python3-xlib. GEOTEXT_TEST_SHOTS=DIR keeps a screenshot of each step.
+set -u
+geotext=${1:?usage: drop_test.sh GEOTEXT_BINARY}
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/lib.sh"
+need_xvfb "$@"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export GEOTEXT_RECOVERY_FILE="$work/state/recovery.json"
+json() { /usr/bin/python3 "$here/project_query.py" "$@"; }
+/usr/bin/python3 "$here/make_sphere.py" "$work/my sphere.obj"
+
+start_editor "$here/../../assets/bunny.ply"
+wait_model 800 700
+shot bunny
+xdotool mousemove --sync 900 500
+frames 2
+$XH drop "$wid" 900 500 "$work/my sphere.obj" || fail "the editor did not take the drop"
+# The sphere (framed in the middle of the window) covers 1035,495, which the bunny does not.
+wait_model 1035 495
+shot dropped
+click 1000 500
+quit_editor n
+json "$GEOTEXT_RECOVERY_FILE" mesh "my sphere.obj" ||
+  fail "the dropped mesh was not opened: $(json "$GEOTEXT_RECOVERY_FILE" summary)"
+json "$GEOTEXT_RECOVERY_FILE" on-sphere 2 ||
+  fail "the click after the drop did not land on the sphere: $(json "$GEOTEXT_RECOVERY_FILE" summary)"
+echo "drop: the dropped sphere opened and took a curve point"
