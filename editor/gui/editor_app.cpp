@@ -447,7 +447,7 @@ void EditorApp::shutdown() {
 }
 
 void EditorApp::on_drop(const std::vector<std::string>& paths) {
-  if (!paths.empty()) open_async(paths.front());
+  if (!paths.empty()) request_open(paths.front());
 }
 
 void EditorApp::frame() {
@@ -470,13 +470,17 @@ void EditorApp::frame() {
   ImGui::NewFrame();
   draw_ui();
   timer.lap(frame_record_.ui);
-  if (!browser_.is_open() && !ask_quit_ && !recovery_offer_) {
+  if (!browser_.is_open() && !ask_quit_ && !ask_open_ && !recovery_offer_) {
     handle_mouse();
     handle_keys();
   }
+  const double cpu0 = editor::thread_cpu_ms();
   update_previews();
+  const double cpu1 = editor::thread_cpu_ms();
   request_build();
   take_build();
+  frame_record_.preview_cpu_ms = cpu1 - cpu0;
+  frame_record_.patch_cpu_ms = editor::thread_cpu_ms() - cpu1;
   build_overlay();
   timer.lap(frame_record_.update);
   ImGui::Render();

@@ -51,6 +51,9 @@ class EditorApp {
   // Opening: a mesh (new project with one text item) or a project file.
   void open_async(const std::filesystem::path& path);
   void open_now(const std::filesystem::path& path);  // blocking; throws InputError
+  // What the File menu, recent files and drops call: with unsaved changes it asks first
+  // (opening replaces the document, and the next autosave would replace its recovery).
+  void request_open(const std::filesystem::path& path);
   void adopt(LoadedScene scene);                     // install a loaded scene
 
   void frame();              // one interactive frame: update, UI, input, draw, swap
@@ -147,6 +150,8 @@ class EditorApp {
   enum class BrowserPurpose { None, Open, SaveAs, Export, ExportTextOnly, Screenshot, FontFile };
   BrowserPurpose browser_purpose_ = BrowserPurpose::None;
   bool quit_after_save_ = false;
+  std::optional<std::filesystem::path> open_after_save_;  // save-as, then open this
+  std::optional<std::filesystem::path> ask_open_;          // "unsaved changes" before opening
 
   bool show_help_ = false, ask_quit_ = false, quit_now_ = false, quit_confirmed_ = false;
   std::optional<editor::Recovery> recovery_offer_;

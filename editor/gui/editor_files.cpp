@@ -52,6 +52,14 @@ void EditorApp::push_recent(const fs::path& p) {
   }
 }
 
+void EditorApp::request_open(const fs::path& path) {
+  if (mesh_ && doc_.dirty()) {
+    ask_open_ = path;
+  } else {
+    open_async(path);
+  }
+}
+
 void EditorApp::save_to(const fs::path& path) {
   try {
     save_project(path, doc_.project());
@@ -152,12 +160,14 @@ void EditorApp::handle_browser_result(const fs::path& p) {
     if (!path.has_extension()) path += ext;
   };
   switch (purpose) {
-    case BrowserPurpose::Open: open_async(path); break;
+    case BrowserPurpose::Open: request_open(path); break;
     case BrowserPurpose::SaveAs:
       with_ext(".json");
       save_to(path);
       if (quit_after_save_ && !doc_.dirty()) quit_now_ = true;
       quit_after_save_ = false;
+      if (open_after_save_ && !doc_.dirty()) open_async(*open_after_save_);
+      open_after_save_.reset();
       break;
     case BrowserPurpose::Export: with_ext(".glb"); export_to(path, false); break;
     case BrowserPurpose::ExportTextOnly: with_ext(".glb"); export_to(path, true); break;

@@ -77,7 +77,7 @@ void EditorApp::draw_menu() {
     }
     if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
       for (const auto& r : recent_)
-        if (ImGui::MenuItem(r.string().c_str())) open_async(r);
+        if (ImGui::MenuItem(r.string().c_str())) request_open(r);
       ImGui::EndMenu();
     }
     if (ImGui::MenuItem("Recover last session", nullptr, false,
@@ -432,6 +432,39 @@ void EditorApp::draw_modals() {
     ImGui::SameLine();
     if (ImGui::Button("Cancel (Esc)") || key_pressed(GLFW_KEY_ESCAPE)) {
       ask_quit_ = false;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+  if (ask_open_) ImGui::OpenPopup("Open with unsaved changes");
+  if (ImGui::BeginPopupModal("Open with unsaved changes", nullptr,
+                             ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The project has unsaved changes. Save them before opening %s?",
+                ask_open_ ? ask_open_->filename().string().c_str() : "");
+    ImGui::TextDisabled("(Don't save discards them: the recovery file then follows the new file)");
+    const fs::path target = ask_open_.value_or(fs::path());
+    if (ImGui::Button("Save (S)") || key_pressed(GLFW_KEY_S)) {
+      ask_open_.reset();
+      if (doc_.file()) {
+        save_to(*doc_.file());
+        if (!doc_.dirty()) open_async(target);
+      } else {
+        open_after_save_ = target;
+        browser_purpose_ = BrowserPurpose::SaveAs;
+        browser_.open("Save project", true, {{"Projects", {".json"}}}, doc_.project().mesh,
+                      "project.json");
+      }
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Don't save (N)") || key_pressed(GLFW_KEY_N)) {
+      ask_open_.reset();
+      open_async(target);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel (Esc)") || key_pressed(GLFW_KEY_ESCAPE)) {
+      ask_open_.reset();
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();

@@ -4,7 +4,8 @@
 # path field (Enter goes there), switch the extension filter to "All files" (the .txt
 # then lists before the sphere, so the sphere's row only holds it when the filter
 # worked), click the sphere's row, Open. Then Ctrl+O and type a full file name (with a
-# space) + Enter. Each opened mesh takes a click; the recovery file names it.
+# space) + Enter, answering N to the unsaved-changes question. Each opened mesh takes a
+# click; the recovery file names it.
 # Usage: file_dialog_test.sh PATH/TO/geotext. Exits 77 (skipped) without xvfb-run, xdotool
 # or python3-xlib. GEOTEXT_TEST_SHOTS=DIR keeps a screenshot of each step.
 set -u
@@ -59,6 +60,9 @@ click $BROWSER_PATH
 key ctrl+a
 type_text "$work/meshes/sub/bunny copy.ply"
 key Return
+frames 3
+shot asks
+key n   # the sphere has an unsaved point: "Don't save"
 # The bunny's foot is at 610,750, outside the sphere.
 wait_model 610 750
 shot bunny-copy
