@@ -37,7 +37,7 @@ FrameLog::FrameLog(const std::filesystem::path& path)
                   std::strerror(errno) + " (check GEOTEXT_FRAME_LOG)");
   std::fputs(
       "frame,t_s,update_ms,update_cpu_ms,ui_ms,ui_cpu_ms,draw_ms,draw_cpu_ms,swap_ms,"
-      "swap_cpu_ms,dragging,loading,previews,overlay_vertices\n",
+      "swap_cpu_ms,dragging,loading,previews,overlay_vertices,preview_cpu_ms,patch_cpu_ms\n",
       file_);
 }
 
@@ -53,12 +53,13 @@ std::unique_ptr<FrameLog> FrameLog::from_env() {
 
 void FrameLog::write(const FrameRecord& r) {
   double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
-  std::fprintf(file_, "%llu,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%d,%d,%zu,%zu\n",
+  std::fprintf(file_, "%llu,%.4f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%d,%d,%zu,%zu,%.3f,%.3f\n",
                static_cast<unsigned long long>(frames_), t, r.update.wall_ms, r.update.cpu_ms,
                r.ui.wall_ms, r.ui.cpu_ms, r.draw.wall_ms, r.draw.cpu_ms, r.swap.wall_ms,
                r.swap.cpu_ms, r.dragging ? 1 : 0, r.loading ? 1 : 0, r.previews,
-               r.overlay_vertices);
-  if (++frames_ % 30 == 0) std::fflush(file_);
+               r.overlay_vertices, r.preview_cpu_ms, r.patch_cpu_ms);
+  ++frames_;
+  std::fflush(file_);  // one small write per frame; lets a driver script follow the frames
 }
 
 }  // namespace geotext::editor

@@ -28,6 +28,9 @@ struct FrameRecord {
   bool loading = false;       // a mesh or project is loading in the background
   size_t previews = 0;        // items whose layout preview was recomputed this frame
   size_t overlay_vertices = 0;
+  // Parts of update, thread CPU ms: the layout previews, and taking a finished build
+  // (uploading its patch).
+  double preview_cpu_ms = 0.0, patch_cpu_ms = 0.0;
 };
 
 // Measures consecutive phases of one frame: start() then lap(phase) after each.
@@ -51,7 +54,7 @@ class FrameLog {
   // $GEOTEXT_FRAME_LOG, or null when it is unset or empty.
   static std::unique_ptr<FrameLog> from_env();
 
-  void write(const FrameRecord& r);  // one row; flushed every few rows and on destruction
+  void write(const FrameRecord& r);  // one row, flushed
   uint64_t frames() const { return frames_; }
 
  private:

@@ -474,9 +474,13 @@ void EditorApp::frame() {
     handle_mouse();
     handle_keys();
   }
+  const double cpu0 = editor::thread_cpu_ms();
   update_previews();
+  const double cpu1 = editor::thread_cpu_ms();
   request_build();
   take_build();
+  frame_record_.preview_cpu_ms = cpu1 - cpu0;
+  frame_record_.patch_cpu_ms = editor::thread_cpu_ms() - cpu1;
   build_overlay();
   timer.lap(frame_record_.update);
   ImGui::Render();

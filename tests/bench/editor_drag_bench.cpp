@@ -21,6 +21,7 @@
 
 #include "core/base/errors.h"
 #include "core/base/timing.h"
+#include "core/font/shape_text.h"
 #include "editor/app/build_job.h"
 #include "editor/app/camera.h"
 #include "editor/app/commands.h"
@@ -164,6 +165,41 @@ void BM_DragStep(benchmark::State& state, bool with_worker) {
   state.counters["undo_steps"] = doc.can_undo() ? 1 : 0;
 }
 
+// What dominates a drag step: the two preview stages LivePreview runs per step, each in
+// the thread's CPU time (the shaped run is made once, as LivePreview keeps it).
+void BM_DragStages(benchmark::State& state) {
+  const DragScene& sc = scene();
+  const PipelineMesh& pm = *sc.mesh;
+  ProjectItem item = sc.item;
+  FontCache fonts;
+  const GlyphRun run = shape_text(fonts.get(item.font), item.text, editor::preview_shape_options());
+  std::vector<double> curve, layout, outline_points;
+  int64_t step = 0;
+  for (auto _ : state) {
+    const auto [x, y] = sc.cursor[static_cast<size_t>(step++ % kSteps)];
+    const editor::Ray ray = editor::cursor_ray(sc.camera, x, y, kWidth, kHeight);
+    if (auto hit = pm.query.pick(ray.origin, ray.dir))
+      item.curve[1] = editor::curve_point(hit->point, hit->position);
+    double c0 = editor::thread_cpu_ms();
+    editor::ItemPreview p = editor::preview_curve(pm, item);
+    double c1 = editor::thread_cpu_ms();
+    if (p.has_curve) editor::preview_layout(pm, item, run, p);
+    double c2 = editor::thread_cpu_ms();
+    curve.push_back(c1 - c0);
+    layout.push_back(c2 - c1);
+    size_t n = 0;
+    for (const auto& g : p.text.glyphs)
+      for (const auto& c : g.contours) n += c.path.points.size();
+    outline_points.push_back(static_cast<double>(n));
+  }
+  state.counters["curve_cpu_ms"] = percentile(curve, 0.5);
+  state.counters["curve_cpu_p95_ms"] = percentile(curve, 0.95);
+  state.counters["layout_cpu_ms"] = percentile(layout, 0.5);
+  state.counters["layout_cpu_p95_ms"] = percentile(layout, 0.95);
+  state.counters["outline_points"] = percentile(outline_points, 0.5);
+  state.SetLabel(sc.model);
+}
+
 // A frame while the mouse rests: nothing changed, so nothing is recomputed but the
 // overlay lines.
 void BM_IdleFrame(benchmark::State& state) {
@@ -189,6 +225,7 @@ void BM_IdleFrame(benchmark::State& state) {
 
 BENCHMARK_CAPTURE(BM_DragStep, ui_thread_only, false)->Unit(benchmark::kMillisecond)->Iterations(240);
 BENCHMARK_CAPTURE(BM_DragStep, with_build_worker, true)->Unit(benchmark::kMillisecond)->Iterations(240);
+BENCHMARK(BM_DragStages)->Unit(benchmark::kMillisecond)->Iterations(240);
 BENCHMARK(BM_IdleFrame)->Unit(benchmark::kMillisecond);
 
 }  // namespace

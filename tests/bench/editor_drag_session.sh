@@ -6,7 +6,8 @@
 # screenshot while it loads, clicks three curve points, then drags the middle one with
 # xdotool (mousedown, STEPS mousemoves, mouseup) and quits. The editor writes its frame log
 # (GEOTEXT_FRAME_LOG) and the summary is printed: per-frame milliseconds of the UI thread
-# split into update / ui / draw / swap, for the dragging frames.
+# split into update / ui / draw / swap, for the dragging frames. Each input event waits
+# for the editor's next frames (the log tells), so slow software-rendered frames lose none.
 # Usage: editor_drag_session.sh GEOTEXT_BINARY OUT_DIR [STEPS]
 set -eu
 geotext=${1:?usage: editor_drag_session.sh GEOTEXT_BINARY OUT_DIR [STEPS]}
@@ -76,37 +77,50 @@ PY
 cat > "$out/drive.sh" <<DRIVE
 #!/bin/bash
 set -u
-export GEOTEXT_FRAME_LOG="$out/frames.csv"
+log="$out/frames.csv"
+export GEOTEXT_FRAME_LOG="\$log"
+frames() { [ -f "\$log" ] && echo \$(( \$(wc -l < "\$log") - 1 )) || echo 0; }
+# Input is read once per frame, and a software-rendered frame of 350k faces can take
+# seconds here: wait for N more frames after each action so no press, move or release is
+# merged with the next one (a merged click would read as a drag).
+wait_frames() { local until=\$(( \$(frames) + \$1 )); for i in \$(seq 1 600); do [ \$(frames) -ge \$until ] && return; sleep 0.05; done; }
 ASAN_OPTIONS="\${ASAN_OPTIONS:-}:detect_leaks=0" "$geotext" "$model" > "$out/editor.log" 2>&1 &
 pid=\$!
 wid=\$(timeout 60 xdotool search --sync --onlyvisible --name '^GeoText\$' | head -1)
 [ -n "\$wid" ] || { echo "no editor window"; kill \$pid; exit 1; }
-sleep 0.3
+wait_frames 3
 /usr/bin/python3 "$out/grab.py" "$out/loading.png" || true   # the progress bar
-for i in \$(seq 1 300); do grep -q "opened" "$out/editor.log" 2>/dev/null && break; sleep 0.1; done
-sleep 3
+# Loaded: a frame with loading = 0 after the first.
+for i in \$(seq 1 1200); do tail -n +3 "\$log" | cut -d, -f12 | grep -q '^0\$' && break; sleep 0.1; done
+wait_frames 3
 xdotool windowfocus --sync \$wid
-# Three points across the model, framed in the middle of the 1600x1000 window.
-for xy in "870 430" "960 430" "1050 430"; do
-  xdotool mousemove --window \$wid \$xy; sleep 0.3; xdotool click 1; sleep 0.8
-done
-sleep 2
+# Three points across the model's belly, framed in the middle of the 1600x1000 window.
+click() {
+  xdotool mousemove --window \$wid \$1 \$2; wait_frames 2
+  xdotool mousedown 1; wait_frames 2
+  xdotool mouseup 1; wait_frames 2
+}
+click 400 400   # an empty spot first: the window takes focus, nothing is placed
+for xy in "770 480" "830 480" "890 480"; do click \$xy; done
+click 25 251    # "Fit to curve": the text is sized to the curve, so it always lays out
+wait_frames 3
 /usr/bin/python3 "$out/grab.py" "$out/before_drag.png" || true
-xdotool mousemove --window \$wid 960 430; sleep 0.5
-xdotool mousedown 1; sleep 0.2
+xdotool mousemove --window \$wid 830 480; wait_frames 2
+xdotool mousedown 1; wait_frames 2
 for i in \$(seq 1 $steps); do
-  y=\$(( 430 + (i % 40 < 20 ? i % 40 : 40 - i % 40) * 2 ))
-  x=\$(( 960 + (i % 60 < 30 ? i % 60 : 60 - i % 60) ))
+  y=\$(( 480 + (i % 40 < 20 ? i % 40 : 40 - i % 40) * 2 ))
+  x=\$(( 830 + (i % 60 < 30 ? i % 60 : 60 - i % 60) ))
   xdotool mousemove --window \$wid \$x \$y
-  sleep 0.016
+  wait_frames 1
 done
 xdotool mouseup 1
-sleep 2
+wait_frames 3
 /usr/bin/python3 "$out/grab.py" "$out/after_drag.png" || true
-xdotool key --delay 80 ctrl+q; sleep 0.8; xdotool key --delay 80 n
-for i in \$(seq 1 50); do kill -0 \$pid 2>/dev/null || break; sleep 0.2; done
-kill -0 \$pid 2>/dev/null && { echo "editor did not quit"; kill \$pid; exit 1; }
-wait \$pid
+xdotool key --delay 80 ctrl+q; wait_frames 3; xdotool key --delay 80 n
+for i in \$(seq 1 300); do kill -0 \$pid 2>/dev/null || break; sleep 0.2; done
+# The log is flushed every frame, so a slow exit (the worker finishing a build) loses nothing.
+kill -0 \$pid 2>/dev/null && { echo "note: the editor had not quit after 60 s; stopped"; kill \$pid; }
+wait \$pid || true
 DRIVE
 chmod +x "$out/drive.sh"
 xvfb-run -a -s "-screen 0 1600x1000x24" "$out/drive.sh" || { cat "$out/editor.log"; exit 1; }

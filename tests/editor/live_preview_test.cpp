@@ -219,8 +219,8 @@ TEST(FrameLog, WritesOneRowPerFrame) {
   ASSERT_TRUE(std::getline(in, row2));
   EXPECT_FALSE(std::getline(in, extra));
   auto columns = [](const std::string& s) { return std::count(s.begin(), s.end(), ',') + 1; };
-  EXPECT_EQ(columns(header), 14);
-  EXPECT_EQ(columns(row1), 14);
+  EXPECT_EQ(columns(header), 16);
+  EXPECT_EQ(columns(row1), 16);
   EXPECT_EQ(header.rfind("frame,t_s,update_ms", 0), 0u);
   EXPECT_NE(row1.find(",1,0,1,"), std::string::npos) << row1;  // dragging, not loading, 1 preview
 }
