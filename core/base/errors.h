@@ -3,6 +3,8 @@
 // that says what and where; expected outcomes are data in Result structs, never thrown.
 #pragma once
 
+#include <atomic>
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +30,18 @@ struct FontError : InputError {
 struct TopologyError : InputError {
   using InputError::InputError;
 };
+
+// A long run stopped because its caller asked it to (PipelineOptions::cancel): neither bad
+// input nor a bug, so it is not an InputError; whoever set the flag expects it and drops
+// the run. Nothing the run was building is returned.
+struct Cancelled : std::exception {
+  const char* what() const noexcept override { return "cancelled"; }
+};
+// The cooperative check long runs make between their steps: throws Cancelled once *flag
+// is true. A null flag never cancels. Relaxed is enough: the flag carries no data.
+inline void throw_if_cancelled(const std::atomic<bool>* flag) {
+  if (flag && flag->load(std::memory_order_relaxed)) throw Cancelled();
+}
 
 [[noreturn]] void assertion_failed(const char* cond, const char* file, int line,
                                    const std::string& msg);

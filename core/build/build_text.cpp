@@ -79,6 +79,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                  "build_text: the MeshGeometry was made from another mesh");
 
   // 1. Cut.
+  throw_if_cancelled(opt.cancel);
   auto t0 = Clock::now();
   CutOverlay overlay = embed_contours(mesh, contours, opt.cut);
   rep.ms_cut = ms_since(t0);
@@ -90,6 +91,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   rep.crossing_points = overlay.stats.crossing_points;
 
   // 2. Label.
+  throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
   TextRegion region = label_winding(mesh, overlay, contours, opt.label);
   rep.ms_label = ms_since(t0);
@@ -102,6 +104,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   if (!region.winding_consistent) {
     std::set<int> glyphs;
     for (int c : region.inconsistent_contours) glyphs.insert(contours[c]->glyph);
+    rep.inconsistent_glyphs.assign(glyphs.begin(), glyphs.end());
     std::string names;
     for (int g : glyphs) names += (names.empty() ? "" : ", ") + glyph_name(text, g);
     rep.warnings.push_back("the outlines of " + (names.empty() ? std::string("the text") : names) +
@@ -114,6 +117,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   };
 
   // 3. Offset and stitch.
+  throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
   const int R = static_cast<int>(region.triangles.size());
   const int nb = static_cast<int>(mesh.n_vertices());
@@ -250,6 +254,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   rep.ms_offset = ms_since(t0);
 
   // 4. Checks.
+  throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
   if (d != 0) {
     std::map<int, int> folded_by_glyph;
@@ -294,6 +299,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   rep.volume_change = patch_volume_change(mesh, patch);
   rep.ms_checks = ms_since(t0);
   if (opt.check_self_intersections) {
+    throw_if_cancelled(opt.cancel);
     t0 = Clock::now();
     rep.self_intersections = count_patch_self_intersections(mesh, patch, opt.query);
     if (rep.self_intersections > 0)

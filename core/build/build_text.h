@@ -5,6 +5,7 @@
 // TextPatch (core/build/text_patch.h); apply_patch turns it into the output mesh.
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,9 @@ struct BuildOptions {
   // check is skipped (BuildReport::thickness_checked = false).
   const SurfaceQuery* query = nullptr;
   bool check_self_intersections = true;  // test the patch against itself and its surroundings
+  // Cooperative cancellation (PipelineOptions::cancel): checked between the steps (cut,
+  // label, offset, checks, self-intersection); once *cancel is true, throws Cancelled.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct BuildReport {
@@ -54,6 +58,7 @@ struct BuildReport {
   double volume_change = 0;     // output volume - base volume (text-only: the solid's volume)
   // Guarantees, checked locally around the patch (the base elsewhere is left as it was).
   bool winding_consistent = true;
+  std::vector<int> inconsistent_glyphs;  // glyphs (MappedContour::glyph) where it failed, sorted
   bool seamless = false;        // every patch edge meets exactly one opposite edge, same orientation
   bool manifold = false;        // every patch vertex has a single fan of faces
   int self_intersections = -1;  // triangle pairs in and around the patch; -1 = not checked

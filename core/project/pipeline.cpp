@@ -19,7 +19,11 @@
 namespace geotext {
 namespace {
 
-
+// A cancellation checkpoint (PipelineOptions::cancel), then the progress callback.
+void checkpoint(const PipelineOptions& options, PipelineStage stage, size_t item = SIZE_MAX) {
+  throw_if_cancelled(options.cancel);
+  if (options.on_stage) options.on_stage(stage, item);
+}
 
 std::string item_name(size_t i) { return "items[" + std::to_string(i) + "]"; }
 
@@ -88,6 +92,31 @@ void check_region(const PipelineMesh& pm, const TextPatch& patch, size_t index) 
   }
 }
 
+// Contours whose winding numbers contradict each other (BuildReport::winding_consistent
+// false): a mapped outline that bounds no region of the surface (it runs around a handle
+// or a thin part of the mesh), or one whose outside is two large regions of different
+// winding. Which side is text is then undefined and core/build's labelling is a guess, an
+// arbitrary solid: refused. Overlapping contours (a glyph's own, or parts folded over by
+// the mapping) still give every face one winding number and a closed solid under the
+// nonzero rule, so they stay warnings (layout names folded glyphs).
+void check_winding(const BuildReport& b, const MappedText& text, const ProjectItem& item,
+                   size_t index) {
+  if (b.winding_consistent) return;
+  std::string glyphs;
+  for (int g : b.inconsistent_glyphs) {
+    if (g < 0 || g >= static_cast<int>(text.glyphs.size())) continue;
+    glyphs += (glyphs.empty() ? "'" : ", '") + text.glyphs[g].text + "'";
+  }
+  const bool one = b.inconsistent_glyphs.size() == 1;
+  throw InputError(item_name(index) + " (\"" + item.text + "\"): the " +
+                   (glyphs.empty() ? std::string("outlines of the text do")
+                                   : (one ? "outline of glyph " : "outlines of glyphs ") +
+                                         glyphs + (one ? " does" : " do")) +
+                   " not bound a region of the surface after mapping (it runs around a "
+                   "handle or a thin part of the mesh), so which side is text is undefined; "
+                   "make the text smaller or move the curve to a wider part of the mesh");
+}
+
 ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
                             const MappedText& text, const PlacementCurve& curve,
                             const SnapCurveResult& snapped,
@@ -123,6 +152,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   PipelineItemResult out;
   StageTimes times;
 
+  checkpoint(options, PipelineStage::Snap, index);
   auto t0 = Clock::now();
   SnapOptions snap_opt;
   snap_opt.max_distance_fraction = options.max_snap_fraction;
@@ -134,12 +164,14 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   for (const SnappedPoint& s : snapped.points) out.curve_points.push_back(s.point);
   times.snap_ms = ms_since(t0);
 
+  checkpoint(options, PipelineStage::Curve, index);
   t0 = Clock::now();
   CurveOptions curve_opt;
   curve_opt.closed = item.closed;
   out.curve = make_placement_curve(geom, out.curve_points, curve_opt);
   times.placement_curve_ms = ms_since(t0);
 
+  checkpoint(options, PipelineStage::Layout, index);
   t0 = Clock::now();
   Font font = fonts.get(item.font);
   GlyphRun run = shape_text(font, item.text);
@@ -153,15 +185,18 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   times.collision_ms = lt.collision_ms;
   check_mapped(out.text, index);
 
+  checkpoint(options, PipelineStage::Build, index);
   t0 = Clock::now();
   BuildOptions build_opt;
   build_opt.offset = item.offset;
   build_opt.text_only = item.text_only;
   build_opt.normals = item.normal_mode;
   build_opt.query = &pm.query;
+  build_opt.cancel = options.cancel;
   out.patch = build_text(pm.mesh, geom, out.text, build_opt, &out.build);
   times.text_generation_ms = ms_since(t0);
   check_region(pm, out.patch, index);
+  check_winding(out.build, out.text, item, index);
 
   report = make_item_report(item, run, out.text, out.curve, snapped, item.curve);
   const BuildReport& b = out.build;
@@ -242,11 +277,13 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
     report.items.push_back(std::move(ir));
   }
 
+  checkpoint(options, PipelineStage::Merge);
   std::vector<const TextPatch*> patches;
   for (const PipelineItemResult& it : result.items) patches.push_back(&it.patch);
   result.patch = merge_patches(patches);  // throws InputError naming overlapping items
 
   if (options.build_output) {
+    checkpoint(options, PipelineStage::Output);
     auto t0 = Clock::now();
     if (result.patch.text_only) {
       patch_to_mesh(result.patch, result.output);
@@ -260,6 +297,7 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   }
   report.times.total_ms = ms_since(t_start);
   if (options.build_output && options.check_output) {
+    checkpoint(options, PipelineStage::Check);
     auto t0 = Clock::now();
     report.output = check_output(pm.mesh, result.output);
     report.times.check_ms = ms_since(t0);

@@ -6,6 +6,7 @@
 // fonts (FontCache) are built once and passed in.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -55,12 +56,25 @@ class FontCache {
   std::map<std::string, Font> fonts_;
 };
 
+// The checkpoints of a run, in order; each item goes through Snap..Build.
+enum class PipelineStage { Snap, Curve, Layout, Build, Merge, Output, Check };
+
 struct PipelineOptions {
   bool build_output = true;  // build the output mesh (the editor can draw base + patch instead)
   bool check_output = true;  // closed/manifold check of the output mesh (O(output), needs it built)
   double max_snap_fraction = 0.05;  // of the bbox diagonal: a farther curve point is an InputError
   // Names point `point` of item `item` in messages; default "items[0].curve[3]".
   std::function<std::string(size_t item, size_t point)> point_name;
+  // Cooperative cancellation: once *cancel is true (set from any thread) the run throws
+  // Cancelled (core/base/errors.h) at its next checkpoint: before each stage of each item,
+  // between build_text's steps (cut, label, offset, checks) and before merge, output and
+  // check. Nothing is returned then. The flag must outlive the call. A plain atomic rather
+  // than std::stop_token: core/build takes the same pointer, and a caller can reuse one
+  // flag for run after run.
+  const std::atomic<bool>* cancel = nullptr;
+  // Called at every checkpoint that passed, with the stage about to run and its item
+  // (SIZE_MAX for merge, output and check): progress for a UI, and what tests observe.
+  std::function<void(PipelineStage stage, size_t item)> on_stage;
 };
 
 struct PipelineItemResult {
@@ -83,7 +97,8 @@ struct PipelineResult {
 // patches replace a common base face are refused (InputError naming both), as are a mix of
 // text_only and attached items. Bad input (curve off the surface, offset not finite or
 // larger than the bbox diagonal, text off a boundary or over the curve's end, a
-// non-manifold region under the text) throws InputError with a specific message.
+// non-manifold region under the text, outlines that bound no consistent region) throws
+// InputError with a specific message; options.cancel stops it with Cancelled.
 PipelineResult run_pipeline(const PipelineMesh& mesh, const std::vector<ProjectItem>& items,
                             FontCache& fonts, const PipelineOptions& options = {});
 

@@ -13,6 +13,7 @@ BuildJob::~BuildJob() {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
     pending_.reset();
+    if (running_) cancel_run_.store(true);
   }
   cv_.notify_all();
   thread_.join();
@@ -21,8 +22,10 @@ BuildJob::~BuildJob() {
 void BuildJob::request(BuildRequest req) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    ++stats_.requests;
     latest_revision_ = req.revision;
     pending_ = std::move(req);
+    if (running_) cancel_run_.store(true);  // its inputs are stale: stop it, start this one
   }
   cv_.notify_all();
 }
@@ -31,6 +34,7 @@ void BuildJob::cancel() {
   std::lock_guard<std::mutex> lock(mutex_);
   pending_.reset();
   latest_revision_ = ~uint64_t(0);  // whatever is running is stale now
+  if (running_) cancel_run_.store(true);
 }
 
 std::optional<BuildOutcome> BuildJob::take() {
@@ -53,6 +57,11 @@ std::optional<BuildOutcome> BuildJob::wait() {
   return out;
 }
 
+BuildJobStats BuildJob::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
 void BuildJob::loop() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
@@ -61,14 +70,20 @@ void BuildJob::loop() {
     BuildRequest req = std::move(*pending_);
     pending_.reset();
     running_ = true;
+    cancel_run_.store(false);
+    ++stats_.started;
     lock.unlock();
 
+    req.options.cancel = &cancel_run_;
     BuildOutcome out;
     out.revision = req.revision;
+    bool cancelled = false;
     auto t0 = std::chrono::steady_clock::now();
     try {
       out.result = run_pipeline(*req.mesh, req.items, fonts_, req.options);
       out.ok = true;
+    } catch (const Cancelled&) {
+      cancelled = true;
     } catch (const InputError& e) {
       out.error = e.what();
     } catch (const std::exception& e) {
@@ -80,7 +95,15 @@ void BuildJob::loop() {
 
     lock.lock();
     running_ = false;
-    if (out.revision == latest_revision_) done_ = std::move(out);
+    if (cancelled) {
+      ++stats_.cancelled;
+    } else {
+      ++stats_.completed;
+      if (out.revision == latest_revision_) {
+        done_ = std::move(out);
+        ++stats_.delivered;
+      }
+    }
     cv_.notify_all();
   }
 }

@@ -1,10 +1,12 @@
 // The cut-and-offset build on a worker thread (STYLE.md: long work as cancellable jobs).
-// request() replaces any pending request; a run whose inputs were superseded while it ran
-// is discarded when it finishes and the newest request starts at once, so the UI only ever
-// sees results for its current inputs. The core call itself is not interruptible: a
-// superseded run finishes in the background before the next one starts.
+// request() replaces any pending request and cancels the running run through
+// PipelineOptions::cancel: core stops at its next checkpoint (between stages, and between
+// build_text's steps) and the newest request starts at once. A cancelled run delivers
+// nothing; a run that finished before it noticed is discarded as stale, so the UI only ever
+// sees results for its current inputs.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <memory>
@@ -21,7 +23,8 @@ namespace geotext::editor {
 struct BuildRequest {
   std::shared_ptr<const PipelineMesh> mesh;
   std::vector<ProjectItem> items;  // items with enough curve points
-  PipelineOptions options;         // build_output false for the live preview
+  PipelineOptions options;         // build_output false for the live preview; `cancel` is
+                                   // the job's own (any given one is replaced)
   uint64_t revision = 0;           // the document revision these inputs come from
 };
 
@@ -33,21 +36,32 @@ struct BuildOutcome {
   double wall_ms = 0.0;       // worker time for this run
 };
 
+// What the worker did since it started (the status bar, tests).
+struct BuildJobStats {
+  uint64_t requests = 0;   // request() calls
+  uint64_t started = 0;    // runs begun
+  uint64_t completed = 0;  // runs that ran to the end (a result or an InputError)
+  uint64_t cancelled = 0;  // runs stopped at a checkpoint by a newer request or cancel()
+  uint64_t delivered = 0;  // outcomes made available to take()
+};
+
 class BuildJob {
  public:
   BuildJob();
-  ~BuildJob();  // waits for a running build to finish
+  ~BuildJob();  // cancels a running build (it stops at its next checkpoint) and joins
   BuildJob(const BuildJob&) = delete;
   BuildJob& operator=(const BuildJob&) = delete;
 
+  // Replaces the pending request and cancels the running one.
   void request(BuildRequest req);
-  // Drops a pending request (the running one, if any, will be discarded).
+  // Drops a pending request and cancels the running one: neither delivers anything.
   void cancel();
   // The newest finished outcome not taken yet whose revision is the newest requested.
   std::optional<BuildOutcome> take();
   bool busy() const;  // a request is pending or running
   // Blocks until idle (tests, --screenshot); returns take().
   std::optional<BuildOutcome> wait();
+  BuildJobStats stats() const;
 
  private:
   void loop();
@@ -57,6 +71,10 @@ class BuildJob {
   std::optional<BuildOutcome> done_;
   uint64_t latest_revision_ = 0;
   bool running_ = false, stop_ = false;
+  // The running run's PipelineOptions::cancel. Written under mutex_: set by request(),
+  // cancel() and the destructor while running_, cleared by the worker before each run.
+  std::atomic<bool> cancel_run_{false};
+  BuildJobStats stats_;
   FontCache fonts_;  // the worker's own: fonts are not shared across threads
   std::thread thread_;
 };

@@ -1,8 +1,12 @@
 // The live pipeline pieces on a generated sphere: the in-frame layout preview and the
-// worker build, whose superseded results never reach the UI.
+// worker build, whose superseded runs are cancelled and never reach the UI.
 #include "editor/app/build_job.h"
 
 #include <gtest/gtest.h>
+
+#include <future>
+#include <memory>
+#include <thread>
 
 #include "core/mesh/make_shapes.h"
 #include "editor/app/commands.h"
@@ -120,6 +124,118 @@ TEST(BuildJob, CancelDropsTheResult) {
   job.cancel();
   job.wait();
   EXPECT_FALSE(job.take());
+}
+
+// A run that stops at one checkpoint until the test lets it go, so what a newer request or
+// cancel() does to a running build is observed without depending on timing. The gate must
+// outlive the job's use of the request.
+struct Gate {
+  std::promise<void> reached, open;
+  std::shared_future<void> go = open.get_future().share();
+  // Installs the stop at `stage` of item 0 into `req`.
+  void install(BuildRequest& req, PipelineStage stage) {
+    req.options.on_stage = [this, stage](PipelineStage s, size_t item) {
+      if (s != stage || item != 0) return;
+      reached.set_value();
+      go.wait();
+    };
+  }
+};
+
+BuildRequest preview_request(uint64_t revision) {
+  BuildRequest req;
+  req.mesh = sphere();
+  req.items = {item_on_sphere(0.005 * static_cast<double>(revision))};
+  req.options.build_output = false;
+  req.options.check_output = false;
+  req.revision = revision;
+  return req;
+}
+
+TEST(BuildJob, ANewerRequestCancelsTheRunningBuild) {
+  BuildJob job;
+  Gate gate;
+  BuildRequest first = preview_request(1);
+  gate.install(first, PipelineStage::Build);
+  job.request(first);
+  gate.reached.get_future().wait();  // run 1 is inside its build
+  job.request(preview_request(2));   // sets run 1's cancel flag
+  gate.open.set_value();             // run 1 stops at build_text's first step
+  auto out = job.wait();
+  ASSERT_TRUE(out);
+  EXPECT_TRUE(out->ok) << out->error;
+  EXPECT_EQ(out->revision, 2u);
+  EXPECT_FALSE(job.take());
+  const BuildJobStats st = job.stats();
+  EXPECT_EQ(st.requests, 2u);
+  EXPECT_EQ(st.started, 2u);
+  EXPECT_EQ(st.cancelled, 1u);  // run 1 did not finish in the background
+  EXPECT_EQ(st.completed, 1u);
+  EXPECT_EQ(st.delivered, 1u);
+}
+
+// A slider drag: many requests while a build runs. Only the first and the newest ever run;
+// the first is cancelled, the newest is the one outcome.
+TEST(BuildJob, ManyRapidRequestsRunOnlyTheNewest) {
+  BuildJob job;
+  Gate gate;
+  BuildRequest first = preview_request(1);
+  gate.install(first, PipelineStage::Snap);
+  job.request(first);
+  gate.reached.get_future().wait();
+  const uint64_t n = 30;
+  for (uint64_t rev = 2; rev <= n; ++rev) job.request(preview_request(rev));
+  gate.open.set_value();
+  auto out = job.wait();
+  ASSERT_TRUE(out);
+  EXPECT_TRUE(out->ok) << out->error;
+  EXPECT_EQ(out->revision, n);
+  EXPECT_FALSE(job.take());
+  const BuildJobStats st = job.stats();
+  EXPECT_EQ(st.requests, n);
+  EXPECT_LT(st.completed, st.requests);
+  EXPECT_EQ(st.started, 2u);
+  EXPECT_EQ(st.cancelled, 1u);
+  EXPECT_EQ(st.completed, 1u);
+}
+
+TEST(BuildJob, CancelStopsTheRunningBuild) {
+  BuildJob job;
+  Gate gate;
+  BuildRequest req = preview_request(4);
+  gate.install(req, PipelineStage::Layout);
+  job.request(req);
+  gate.reached.get_future().wait();
+  job.cancel();
+  gate.open.set_value();
+  EXPECT_FALSE(job.wait());
+  EXPECT_FALSE(job.busy());
+  const BuildJobStats st = job.stats();
+  EXPECT_EQ(st.cancelled, 1u);
+  EXPECT_EQ(st.completed, 0u);
+  EXPECT_EQ(st.delivered, 0u);
+  // The job still works afterwards: the flag is cleared for the next run.
+  job.request(preview_request(5));
+  auto out = job.wait();
+  ASSERT_TRUE(out);
+  EXPECT_TRUE(out->ok) << out->error;
+  EXPECT_EQ(out->revision, 5u);
+}
+
+// Closing the editor mid-build: the destructor cancels and joins rather than hanging on the
+// run (the run is let go while the destructor may or may not have set the flag yet; either
+// way it must return, without a race for TSan to find).
+TEST(BuildJob, DestructorReturnsWithABuildInFlight) {
+  Gate gate;
+  BuildRequest req = preview_request(6);
+  gate.install(req, PipelineStage::Build);
+  auto job = std::make_unique<BuildJob>();
+  job->request(req);
+  gate.reached.get_future().wait();
+  std::thread release([&] { gate.open.set_value(); });
+  job.reset();
+  release.join();
+  SUCCEED();
 }
 
 }  // namespace
