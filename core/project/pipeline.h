@@ -73,7 +73,8 @@ struct PipelineOptions {
   // flag for run after run.
   const std::atomic<bool>* cancel = nullptr;
   // Called at every checkpoint that passed, with the stage about to run and its item
-  // (SIZE_MAX for merge, output and check): progress for a UI, and what tests observe.
+  // (SIZE_MAX for merge, output and check), on the thread running the pipeline: progress
+  // for a UI, and what tests observe.
   std::function<void(PipelineStage stage, size_t item)> on_stage;
 };
 
