@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/base/errors.h"
 #include "editor/app/autosave.h"
@@ -88,6 +89,36 @@ EditorApp* g_app = nullptr;
 void key_callback(GLFWwindow*, int key, int, int action, int mods) {
   if (g_app && action == GLFW_PRESS) g_app->on_key(key, mods);
 }
+// Debian's ImGui 1.86 backend turns key events into io.KeysDown, which ImGui reads once a
+// frame: a key pressed and released between two frames (a quick tap while a frame is slow,
+// or synthetic input) would never reach a widget, e.g. Ctrl+A or Backspace in a text field.
+// So the release of a key pressed since the last frame is held back until the next one.
+struct HeldRelease {
+  int key, scancode, mods;
+};
+std::vector<int> g_pressed_since_frame;
+std::vector<HeldRelease> g_held_releases;
+
+void imgui_key_callback(GLFWwindow* window, int key, int scancode, int action, int mods) {
+  bool pressed_since_frame = false;
+  for (int k : g_pressed_since_frame) pressed_since_frame |= k == key;
+  if (action == GLFW_RELEASE && pressed_since_frame) {
+    g_held_releases.push_back({key, scancode, mods});
+    return;
+  }
+  if (action == GLFW_PRESS) g_pressed_since_frame.push_back(key);
+  ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+}
+
+// Called once per frame, before the frame polls its events.
+void release_held_keys(GLFWwindow* window) {
+  std::vector<HeldRelease> held;
+  held.swap(g_held_releases);
+  g_pressed_since_frame.clear();
+  for (const auto& r : held)
+    ImGui_ImplGlfw_KeyCallback(window, r.key, r.scancode, GLFW_RELEASE, r.mods);
+}
+
 void drop_callback(GLFWwindow*, int count, const char** paths) {
   if (!g_app) return;
   std::vector<std::string> p(paths, paths + count);
@@ -137,6 +168,7 @@ int run_editor(const std::vector<std::string>& args) {
   // Installed before the ImGui backend, which chains to it.
   glfwSetKeyCallback(window, key_callback);
   ImGui_ImplGlfw_InitForOpenGL(window, true);
+  glfwSetKeyCallback(window, imgui_key_callback);  // in front of the backend's own
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   int rc = 0;
@@ -151,7 +183,10 @@ int run_editor(const std::vector<std::string>& args) {
     } else {
       app.offer_recovery();
       if (a.input) app.open_async(*a.input);
-      while (!app.wants_quit()) app.frame();
+      while (!app.wants_quit()) {
+        release_held_keys(window);
+        app.frame();
+      }
       app.shutdown();
     }
     g_app = nullptr;

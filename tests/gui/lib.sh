@@ -88,16 +88,13 @@ drag() {
   frames 3
 }
 
-# key COMBO...: presses each combo (ctrl+a, Return) holding it for two frames: Debian's
-# ImGui 1.86 reads key state once a frame, so a press and release inside one frame (what
-# `xdotool key` sends) never reaches an ImGui widget.
+# key COMBO...: taps each combo (ctrl+a, Return) the way `xdotool key` does, press and
+# release at once; the editor holds a release back to the next frame so that ImGui, which
+# reads key state once a frame, still sees the press (run_editor.cpp).
 key() {
-  local combo k
+  local combo
   for combo in "$@"; do
-    IFS=+ read -r -a k <<<"$combo"
-    xdotool keydown "${k[@]}"
-    frames 2
-    xdotool keyup $(printf '%s\n' "${k[@]}" | tac)
+    xdotool key "$combo"
     frames 2
   done
 }
