@@ -400,9 +400,7 @@ void EditorApp::handle_keys() {
   if (key_pressed(GLFW_KEY_S, C) && doc_.file()) {
     save_to(*doc_.file());
   } else if (key_pressed(GLFW_KEY_S, C) || key_pressed(GLFW_KEY_S, C | S)) {
-    browser_purpose_ = BrowserPurpose::SaveAs;
-    browser_.open("Save project", true, {{"Projects", {".json"}}}, doc_.project().mesh,
-                  "project.json");
+    open_save_as();
   }
   if (key_pressed(GLFW_KEY_E, C)) {
     browser_purpose_ = BrowserPurpose::Export;

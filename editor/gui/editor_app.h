@@ -94,6 +94,9 @@ class EditorApp {
   void draw_status_bar();
   void draw_help();
   void draw_modals();
+  enum class UnsavedChoice { None, Save, Discard, Cancel };
+  UnsavedChoice unsaved_changes_buttons();
+  void open_save_as();  // the file browser for Save project as
   // editor_files.cpp
   void save_to(const std::filesystem::path& path);
   void export_to(const std::filesystem::path& path, bool text_only);

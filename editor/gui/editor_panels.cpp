@@ -93,16 +93,11 @@ void EditorApp::draw_menu() {
       if (doc_.file()) {
         save_to(*doc_.file());
       } else {
-        browser_purpose_ = BrowserPurpose::SaveAs;
-        browser_.open("Save project", true, {{"Projects", {".json"}}}, doc_.project().mesh,
-                      "project.json");
+        open_save_as();
       }
     }
-    if (ImGui::MenuItem("Save project as...", "Ctrl+Shift+S", false, mesh_ != nullptr)) {
-      browser_purpose_ = BrowserPurpose::SaveAs;
-      browser_.open("Save project", true, {{"Projects", {".json"}}},
-                    doc_.file().value_or(doc_.project().mesh), "project.json");
-    }
+    if (ImGui::MenuItem("Save project as...", "Ctrl+Shift+S", false, mesh_ != nullptr))
+      open_save_as();
     ImGui::Separator();
     if (ImGui::MenuItem("Export...", "Ctrl+E", false, mesh_ != nullptr)) {
       browser_purpose_ = BrowserPurpose::Export;
@@ -394,6 +389,26 @@ void EditorApp::draw_help() {
   ImGui::End();
 }
 
+// The buttons of an "unsaved changes" prompt and their keys (S, N, Esc); closes the popup
+// once one is chosen.
+EditorApp::UnsavedChoice EditorApp::unsaved_changes_buttons() {
+  UnsavedChoice choice = UnsavedChoice::None;
+  if (ImGui::Button("Save (S)") || key_pressed(GLFW_KEY_S)) choice = UnsavedChoice::Save;
+  ImGui::SameLine();
+  if (ImGui::Button("Don't save (N)") || key_pressed(GLFW_KEY_N)) choice = UnsavedChoice::Discard;
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel (Esc)") || key_pressed(GLFW_KEY_ESCAPE)) choice = UnsavedChoice::Cancel;
+  if (choice != UnsavedChoice::None) ImGui::CloseCurrentPopup();
+  return choice;
+}
+
+// The browser starts beside the project file, or beside the mesh for a new project.
+void EditorApp::open_save_as() {
+  browser_purpose_ = BrowserPurpose::SaveAs;
+  browser_.open("Save project", true, {{"Projects", {".json"}}},
+                doc_.file().value_or(doc_.project().mesh), "project.json");
+}
+
 void EditorApp::draw_modals() {
   if (loading_.valid()) {
     ImGui::OpenPopup("Loading");
@@ -410,29 +425,23 @@ void EditorApp::draw_modals() {
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::TextUnformatted("The project has unsaved changes. Save them before quitting?");
     ImGui::TextDisabled("(they stay in the recovery file either way)");
-    if (ImGui::Button("Save (S)") || key_pressed(GLFW_KEY_S)) {
-      ask_quit_ = false;
-      if (doc_.file()) {
-        save_to(*doc_.file());
-        quit_now_ = !doc_.dirty();
-      } else {
-        quit_after_save_ = true;
-        browser_purpose_ = BrowserPurpose::SaveAs;
-        browser_.open("Save project", true, {{"Projects", {".json"}}}, doc_.project().mesh,
-                      "project.json");
-      }
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Don't save (N)") || key_pressed(GLFW_KEY_N)) {
-      ask_quit_ = false;
-      quit_confirmed_ = quit_now_ = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel (Esc)") || key_pressed(GLFW_KEY_ESCAPE)) {
-      ask_quit_ = false;
-      ImGui::CloseCurrentPopup();
+    switch (unsaved_changes_buttons()) {
+      case UnsavedChoice::Save:
+        ask_quit_ = false;
+        if (doc_.file()) {
+          save_to(*doc_.file());
+          quit_now_ = !doc_.dirty();
+        } else {
+          quit_after_save_ = true;
+          open_save_as();
+        }
+        break;
+      case UnsavedChoice::Discard:
+        ask_quit_ = false;
+        quit_confirmed_ = quit_now_ = true;
+        break;
+      case UnsavedChoice::Cancel: ask_quit_ = false; break;
+      case UnsavedChoice::None: break;
     }
     ImGui::EndPopup();
   }
@@ -443,29 +452,18 @@ void EditorApp::draw_modals() {
                 ask_open_ ? ask_open_->filename().string().c_str() : "");
     ImGui::TextDisabled("(Don't save discards them: the recovery file then follows the new file)");
     const fs::path target = ask_open_.value_or(fs::path());
-    if (ImGui::Button("Save (S)") || key_pressed(GLFW_KEY_S)) {
-      ask_open_.reset();
+    const UnsavedChoice choice = unsaved_changes_buttons();
+    if (choice != UnsavedChoice::None) ask_open_.reset();
+    if (choice == UnsavedChoice::Save) {
       if (doc_.file()) {
         save_to(*doc_.file());
         if (!doc_.dirty()) open_async(target);
       } else {
         open_after_save_ = target;
-        browser_purpose_ = BrowserPurpose::SaveAs;
-        browser_.open("Save project", true, {{"Projects", {".json"}}}, doc_.project().mesh,
-                      "project.json");
+        open_save_as();
       }
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Don't save (N)") || key_pressed(GLFW_KEY_N)) {
-      ask_open_.reset();
+    } else if (choice == UnsavedChoice::Discard) {
       open_async(target);
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel (Esc)") || key_pressed(GLFW_KEY_ESCAPE)) {
-      ask_open_.reset();
-      ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
   }

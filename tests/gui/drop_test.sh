@@ -12,10 +12,7 @@ geotext=${1:?usage: drop_test.sh GEOTEXT_BINARY}
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
 need_xvfb "$@"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export GEOTEXT_RECOVERY_FILE="$work/state/recovery.json"
-json() { /usr/bin/python3 "$here/project_query.py" "$@"; }
+make_work
 /usr/bin/python3 "$here/make_sphere.py" "$work/my sphere.obj"
 
 start_editor "$here/../../assets/bunny.ply"

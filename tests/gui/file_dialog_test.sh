@@ -13,10 +13,7 @@ geotext=${1:?usage: file_dialog_test.sh GEOTEXT_BINARY}
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
 need_xvfb "$@"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export GEOTEXT_RECOVERY_FILE="$work/state/recovery.json"
-json() { /usr/bin/python3 "$here/project_query.py" "$@"; }
+make_work
 mkdir -p "$work/meshes/sub"
 /usr/bin/python3 "$here/make_sphere.py" "$work/meshes/b-sphere.obj"
 echo "not a mesh" > "$work/meshes/a-notes.txt"

@@ -1,5 +1,5 @@
 # Shared by the editor's real-input tests (tests/gui/*_test.sh); source it after setting
-# `geotext` (the binary) and `work` (a temp folder). Input goes through XTEST (plain
+# `geotext` (the binary), then call make_work. Input goes through XTEST (plain
 # xdotool), which GLFW treats as real input; waits count the editor's redraws
 # (xhelper.py frames) instead of sleeping, so a slow machine only makes a test slower.
 # GEOTEXT_TEST_SHOTS=DIR keeps a PNG of the screen at each `shot` step, to look at.
@@ -20,6 +20,16 @@ need_xvfb() {
     GEOTEXT_IN_XVFB=1 exec xvfb-run -a -s "-screen 0 1600x1000x24 +extension DAMAGE" "$0" "$@"
   fi
 }
+
+# make_work: the test's temp folder `work` (removed on exit), holding the editor's
+# recovery file.
+make_work() {
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  export GEOTEXT_RECOVERY_FILE="$work/state/recovery.json"
+}
+# json QUERY FILE...: the checks on project and recovery files (project_query.py).
+json() { /usr/bin/python3 "$(dirname "${BASH_SOURCE[0]}")/project_query.py" "$@"; }
 
 fail() {
   echo "FAILED: $*"

@@ -12,10 +12,7 @@ geotext=${1:?usage: workflow_test.sh GEOTEXT_BINARY}
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/lib.sh"
 need_xvfb "$@"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export GEOTEXT_RECOVERY_FILE="$work/state/recovery.json"
-json() { /usr/bin/python3 "$here/project_query.py" "$@"; }
+make_work
 
 # Screen positions in the 1600x1000 window. The text panel is fixed by
 # editor_panels.cpp (360 px wide at 8,8+menu; 15 px DejaVu Sans UI font), the file

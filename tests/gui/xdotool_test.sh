@@ -13,29 +13,7 @@ trap 'rm -rf "$work"' EXIT
 export GEOTEXT_RECOVERY_FILE="$work/state/recovery.json"
 
 # A UV sphere of radius 2 as OBJ (no dependency on the other verbs).
-python3 - "$work/sphere.obj" <<'PY'
-import math, sys
-r, seg, rings = 2.0, 48, 24
-with open(sys.argv[1], "w") as f:
-    f.write("v 0 %r 0\n" % r)
-    for i in range(1, rings):
-        t = math.pi * i / rings
-        for j in range(seg):
-            p = 2 * math.pi * j / seg
-            f.write("v %r %r %r\n" % (r * math.sin(t) * math.sin(p), r * math.cos(t),
-                                      r * math.sin(t) * math.cos(p)))
-    f.write("v 0 %r 0\n" % -r)
-    bottom = 2 + (rings - 1) * seg
-    ring = lambda i, j: 2 + (i - 1) * seg + j % seg
-    for j in range(seg):
-        f.write("f 1 %d %d\n" % (ring(1, j), ring(1, j + 1)))
-    for i in range(1, rings - 1):
-        for j in range(seg):
-            a, b, c, d = ring(i, j), ring(i, j + 1), ring(i + 1, j), ring(i + 1, j + 1)
-            f.write("f %d %d %d\nf %d %d %d\n" % (a, c, b, b, c, d))
-    for j in range(seg):
-        f.write("f %d %d %d\n" % (ring(rings - 1, j), bottom, ring(rings - 1, j + 1)))
-PY
+python3 "$(dirname "$0")/make_sphere.py" "$work/sphere.obj"
 
 cat > "$work/drive.sh" <<DRIVE
 #!/bin/bash
