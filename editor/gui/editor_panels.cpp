@@ -284,8 +284,12 @@ void EditorApp::draw_item_editor(size_t i) {
   double& range = offset_range_[i];
   if (range <= 0) range = std::max(std::abs(item.offset), 0.15 * item.size);
   const double omin = -range, omax = range;
+  // The value says what it does, so the middle of the slider reads "imprint", not just 0.
+  const char* offset_format = item.offset > 0   ? "emboss %.4g"
+                              : item.offset < 0 ? "engrave %.4g"
+                                                : "imprint %.4g";
   e.after_widget(ImGui::SliderScalar("Offset", ImGuiDataType_Double, &item.offset, &omin, &omax,
-                                     "%.4g"));
+                                     offset_format));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("+ embosses, - engraves, 0 imprints (cuts the outline only)");
   const double rmin = diag * 1e-4, rmax = diag * 0.5;

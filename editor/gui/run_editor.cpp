@@ -92,21 +92,21 @@ void key_callback(GLFWwindow*, int key, int, int action, int mods) {
 // Debian's ImGui 1.86 backend turns key events into io.KeysDown, which ImGui reads once a
 // frame: a key pressed and released between two frames (a quick tap while a frame is slow,
 // or synthetic input) would never reach a widget, e.g. Ctrl+A or Backspace in a text field.
-// So the release of a key pressed since the last frame is held back until the next one.
+// So once a key has been pressed since the last frame, every release is held back until the
+// next one: the press is seen, and so are the modifiers held with it (a Ctrl+A whose Ctrl
+// went down a frame before the A must not lose its Ctrl).
 struct HeldRelease {
   int key, scancode, mods;
 };
-std::vector<int> g_pressed_since_frame;
+bool g_pressed_since_frame = false;
 std::vector<HeldRelease> g_held_releases;
 
 void imgui_key_callback(GLFWwindow* window, int key, int scancode, int action, int mods) {
-  bool pressed_since_frame = false;
-  for (int k : g_pressed_since_frame) pressed_since_frame |= k == key;
-  if (action == GLFW_RELEASE && pressed_since_frame) {
+  if (action == GLFW_RELEASE && g_pressed_since_frame) {
     g_held_releases.push_back({key, scancode, mods});
     return;
   }
-  if (action == GLFW_PRESS) g_pressed_since_frame.push_back(key);
+  if (action == GLFW_PRESS) g_pressed_since_frame = true;
   ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
 }
 
@@ -114,7 +114,7 @@ void imgui_key_callback(GLFWwindow* window, int key, int scancode, int action, i
 void release_held_keys(GLFWwindow* window) {
   std::vector<HeldRelease> held;
   held.swap(g_held_releases);
-  g_pressed_since_frame.clear();
+  g_pressed_since_frame = false;
   for (const auto& r : held)
     ImGui_ImplGlfw_KeyCallback(window, r.key, r.scancode, GLFW_RELEASE, r.mods);
 }
