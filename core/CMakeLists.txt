@@ -25,8 +25,8 @@ geotext_stage(curve    DEPS geotext_geodesic)
 geotext_stage(font     DEPS geotext_base Freetype::Freetype PkgConfig::HARFBUZZ PkgConfig::FONTCONFIG)
 geotext_stage(layout   DEPS geotext_curve geotext_font)
 geotext_stage(cut      DEPS geotext_layout CGAL::CGAL)
-geotext_stage(build    DEPS geotext_cut)
-geotext_stage(export   DEPS geotext_build TinyGLTF::TinyGLTF)
+geotext_stage(patch    DEPS geotext_cut)
+geotext_stage(export   DEPS geotext_patch TinyGLTF::TinyGLTF)
 geotext_stage(project  DEPS geotext_export)
 
 # Everything in core, for the editor, the CLI and the tests.

@@ -1,6 +1,6 @@
 // Text laid out on the surface: per glyph its frame, mapped control points, closed surface
 // outlines with their winding sign, its oriented box and the shift applied (DESIGN.md §3).
-// Produced by core/layout, consumed by core/cut and core/build, drawn by the editor.
+// Produced by core/layout, consumed by core/cut and core/patch, drawn by the editor.
 #pragma once
 
 #include <array>

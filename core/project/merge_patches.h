@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/build/text_patch.h"
+#include "core/patch/text_patch.h"
 
 namespace geotext {
 

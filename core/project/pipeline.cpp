@@ -8,8 +8,8 @@
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
 #include "core/base/timing.h"
-#include "core/build/apply_patch.h"
-#include "core/build/build_text.h"
+#include "core/patch/apply_patch.h"
+#include "core/patch/build_text.h"
 #include "core/font/shape_text.h"
 #include "core/layout/layout_text.h"
 #include "core/project/check_output.h"
@@ -95,7 +95,7 @@ void check_region(const PipelineMesh& pm, const TextPatch& patch, size_t index) 
 // Contours whose winding numbers contradict each other (BuildReport::winding_consistent
 // false): a mapped outline that bounds no region of the surface (it runs around a handle
 // or a thin part of the mesh), or one whose outside is two large regions of different
-// winding. Which side is text is then undefined and core/build's labelling is a guess, an
+// winding. Which side is text is then undefined and core/patch's labelling is a guess, an
 // arbitrary solid: refused. Overlapping contours (a glyph's own, or parts folded over by
 // the mapping) still give every face one winding number and a closed solid under the
 // nonzero rule, so they stay warnings (layout names folded glyphs).

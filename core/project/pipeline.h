@@ -1,6 +1,6 @@
 // The one-call pipeline (DESIGN.md §2–3): project items on a mesh -> snapped curve points ->
 // placement curve (core/curve) -> shaped run (core/font) -> mapped outlines (core/layout) ->
-// cut, label and build (core/cut, core/build) -> one TextPatch on the untouched base and,
+// cut, label and build (core/cut, core/patch) -> one TextPatch on the untouched base and,
 // optionally, the output mesh, with a Report in the GeoText paper's columns.
 // The editor calls it on every edit, so the per-mesh state (PipelineMesh) and the loaded
 // fonts (FontCache) are built once and passed in.
@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "core/build/build_text.h"
-#include "core/build/text_patch.h"
+#include "core/patch/build_text.h"
+#include "core/patch/text_patch.h"
 #include "core/curve/placement_curve.h"
 #include "core/font/font.h"
 #include "core/geodesic/mesh_geometry.h"
@@ -69,7 +69,7 @@ struct PipelineOptions {
   // Cancelled (core/base/errors.h) at its next checkpoint: before each stage of each item,
   // between build_text's steps (cut, label, offset, checks) and before merge, output and
   // check. Nothing is returned then. The flag must outlive the call. A plain atomic rather
-  // than std::stop_token: core/build takes the same pointer, and a caller can reuse one
+  // than std::stop_token: core/patch takes the same pointer, and a caller can reuse one
   // flag for run after run.
   const std::atomic<bool>* cancel = nullptr;
   // Called at every checkpoint that passed, with the stage about to run and its item
@@ -83,7 +83,7 @@ struct PipelineItemResult {
   PlacementCurve curve;
   MappedText text;
   TextPatch patch;  // this item alone, on the base
-  BuildReport build;  // core/build's own figures and local checks
+  BuildReport build;  // core/patch's own figures and local checks
 };
 
 struct PipelineResult {

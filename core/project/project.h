@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/types.h"
-#include "core/build/build_text.h"
+#include "core/patch/build_text.h"
 #include "core/layout/layout_text.h"
 
 namespace geotext {
@@ -41,7 +41,7 @@ struct ProjectItem {
   Align align = Align::Start;                  // where the text sits on the curve
   int samples = 4;                              // samples per outline segment (>= 1)
   bool closed = false;                          // the curve is a closed loop
-  OffsetNormals normal_mode = OffsetNormals::Vertex;  // "vertex" | "average" (core/build)
+  OffsetNormals normal_mode = OffsetNormals::Vertex;  // "vertex" | "average" (core/patch)
   std::vector<ProjectCurvePoint> curve;         // the clicked points, in order
   nlohmann::json extra = nlohmann::json::object();  // the object as read, unknown keys kept
 };

@@ -78,8 +78,8 @@ struct ItemReport {
   double text_area = 0.0;              // area of T_F on the base surface
   double volume_change = 0.0;          // output minus base volume (text-only: the solid's)
   int self_intersections = -1;         // triangle pairs in and around the patch; -1 = unchecked
-  bool patch_seamless = false;         // core/build's local check: every patch edge matched
-  bool patch_manifold = false;         // core/build's local check: one fan per patch vertex
+  bool patch_seamless = false;         // core/patch's local check: every patch edge matched
+  bool patch_manifold = false;         // core/patch's local check: one fan per patch vertex
   StageTimes times;
   ReportCounts counts;
   std::vector<GlyphReport> glyphs;

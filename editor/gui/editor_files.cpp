@@ -7,7 +7,7 @@
 #include <system_error>
 
 #include "core/base/errors.h"
-#include "core/build/apply_patch.h"
+#include "core/patch/apply_patch.h"
 #include "core/export/save_file_atomic.h"
 #include "core/export/save_mesh.h"
 #include "editor/app/commands.h"

@@ -81,7 +81,7 @@ void SceneRenderer::set_patch(const TextPatch& patch, const MeshGeometry& geom) 
                                        : patch.vertices[v - patch.base_vertex_count];
   };
   // Unindexed triangles, text faces first so the two colours are two draw calls. The
-  // normals (core/build/text_patch.h) make the surface around the text and the text tops
+  // normals (core/patch/text_patch.h) make the surface around the text and the text tops
   // shade smoothly, exactly like the base, with a crease at the walls, which carry their
   // face normal.
   const std::vector<Vec3> normals = patch_corner_normals(patch, geom.positions, geom.vertex_normals);

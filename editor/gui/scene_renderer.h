@@ -10,7 +10,7 @@
 
 #include <glm/glm.hpp>
 
-#include "core/build/text_patch.h"
+#include "core/patch/text_patch.h"
 #include "core/geodesic/mesh_geometry.h"
 #include "editor/app/camera.h"
 #include "editor/gui/gl_program.h"

@@ -6,8 +6,8 @@
 #include <map>
 #include <memory>
 
-#include "core/build/apply_patch.h"
-#include "core/build/build_text.h"
+#include "core/patch/apply_patch.h"
+#include "core/patch/build_text.h"
 #include "core/mesh/make_shapes.h"
 #include "tests/core/cut/contour_fixture.h"
 

@@ -2,7 +2,7 @@
 // normal per vertex and one kind per face, each still belonging to the same vertex / face.
 #include <gtest/gtest.h>
 
-#include "core/build/build_text.h"
+#include "core/patch/build_text.h"
 #include "core/mesh/make_shapes.h"
 #include "core/project/merge_patches.h"
 #include "tests/core/cut/contour_fixture.h"

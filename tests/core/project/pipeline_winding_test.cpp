@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/base/errors.h"
-#include "core/build/build_text.h"
+#include "core/patch/build_text.h"
 #include "core/font/shape_text.h"
 #include "core/layout/layout_text.h"
 #include "core/mesh/make_shapes.h"
@@ -58,7 +58,7 @@ TEST(PipelineWinding, TextThatFitsTheTubeBuilds) {
 }
 
 // Static mapping carries the H's outline once round the tube: its contours then bound no
-// region of the torus, so core/build cannot tell text from base. Refused, not built.
+// region of the torus, so core/patch cannot tell text from base. Refused, not built.
 TEST(PipelineWinding, OutlineAroundTheTubeIsRefusedNamingItemAndGlyph) {
   const std::string e = error_of(item_on_torus("H", 0.9));
   EXPECT_NE(e.find("items[0] (\"H\")"), std::string::npos) << e;
@@ -67,7 +67,7 @@ TEST(PipelineWinding, OutlineAroundTheTubeIsRefusedNamingItemAndGlyph) {
   EXPECT_NE(e.find("make the text smaller"), std::string::npos) << e;
 }
 
-// core/build itself only reports it, with the glyphs, for the pipeline to name.
+// core/patch itself only reports it, with the glyphs, for the pipeline to name.
 TEST(PipelineWinding, BuildTextReportsTheGlyphsItCouldNotLabel) {
   auto pm = thin_torus();
   FontCache fonts;

@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-#include "core/build/build_text.h"
+#include "core/patch/build_text.h"
 #include "core/mesh/make_shapes.h"
 #include "tests/core/cut/contour_fixture.h"
 

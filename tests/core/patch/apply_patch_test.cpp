@@ -1,6 +1,6 @@
 // apply_patch against a plain face-by-face rebuild of the same output (the way it was first
 // written), on hand-made patches whose counts are known and on a real embossed glyph.
-#include "core/build/apply_patch.h"
+#include "core/patch/apply_patch.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <tuple>
 
 #include "core/base/errors.h"
-#include "core/build/build_text.h"
+#include "core/patch/build_text.h"
 #include "core/mesh/make_shapes.h"
 #include "core/mesh/mesh_info.h"
 #include "tests/core/cut/contour_fixture.h"

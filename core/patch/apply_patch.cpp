@@ -6,7 +6,7 @@
 // deletions left closed by moving the last live element of each kind into each hole. Only
 // the moved elements' neighbours are rewritten, so apart from the copy the cost is the size
 // of the patch; OpenMesh's garbage_collection would rewrite every handle of the mesh.
-#include "core/build/apply_patch.h"
+#include "core/patch/apply_patch.h"
 
 #include <algorithm>
 #include <string>

@@ -1,5 +1,5 @@
 // Emboss / engrave / imprint / text-only patches (see the header).
-#include "core/build/build_text.h"
+#include "core/patch/build_text.h"
 
 #include <chrono>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "core/base/errors.h"
 #include "core/base/timing.h"
-#include "core/build/check_patch.h"
+#include "core/patch/check_patch.h"
 #include "core/geodesic/surface_query.h"
 
 namespace geotext {

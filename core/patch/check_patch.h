@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/build/text_patch.h"
+#include "core/patch/text_patch.h"
 #include "core/geodesic/surface_query.h"
 #include "core/mesh/mesh.h"
 

@@ -1,12 +1,12 @@
 // Emboss / engrave / imprint / text-only on analytic shapes: area x depth on a flat plate,
 // mirror symmetry of +d and -d, closed and manifold outputs, text across a sharp box edge and
 // all the way around a prism cylinder.
-#include "core/build/build_text.h"
+#include "core/patch/build_text.h"
 
 #include <gtest/gtest.h>
 
-#include "core/build/apply_patch.h"
-#include "core/build/check_patch.h"
+#include "core/patch/apply_patch.h"
+#include "core/patch/check_patch.h"
 #include "core/mesh/make_shapes.h"
 #include "core/mesh/mesh_info.h"
 #include "tests/core/cut/contour_fixture.h"

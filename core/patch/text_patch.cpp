@@ -1,5 +1,5 @@
 // Shading normals of a text patch (see the header).
-#include "core/build/text_patch.h"
+#include "core/patch/text_patch.h"
 
 namespace geotext {
 

@@ -2,14 +2,14 @@
 // mapped outlines into the mesh (core/cut), label T_F by the nonzero winding rule, move T_F
 // along the surface normal by the signed offset d and stitch side walls between each
 // boundary vertex of V_pair and its copy. The base mesh is never modified: the result is a
-// TextPatch (core/build/text_patch.h); apply_patch turns it into the output mesh.
+// TextPatch (core/patch/text_patch.h); apply_patch turns it into the output mesh.
 #pragma once
 
 #include <atomic>
 #include <string>
 #include <vector>
 
-#include "core/build/text_patch.h"
+#include "core/patch/text_patch.h"
 #include "core/cut/embed_contours.h"
 #include "core/cut/label_winding.h"
 #include "core/geodesic/mesh_geometry.h"

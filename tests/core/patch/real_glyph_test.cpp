@@ -2,8 +2,8 @@
 // engrave add and remove exactly the outline's area times the depth (mirror images).
 #include <gtest/gtest.h>
 
-#include "core/build/apply_patch.h"
-#include "core/build/build_text.h"
+#include "core/patch/apply_patch.h"
+#include "core/patch/build_text.h"
 #include "core/base/errors.h"
 #include "core/font/font.h"
 #include "core/font/shape_text.h"

@@ -1,5 +1,5 @@
 // Output checks around a text patch (see the header).
-#include "core/build/check_patch.h"
+#include "core/patch/check_patch.h"
 
 #include <algorithm>
 #include <cmath>
