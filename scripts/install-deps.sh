@@ -14,7 +14,7 @@ $SUDO apt-get install -y --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev \
   fonts-liberation2 fonts-dejavu-core fonts-urw-base35 fontconfig \
   xvfb xauth xdotool python3 python3-xlib libgl1-mesa-dri mesa-utils \
-  admesh gnuplot
+  admesh gnuplot python3-numpy python3-fonttools
 # Node.js + npm run Khronos' glTF-Validator in the export tests. Some images ship their own
 # Node.js (which conflicts with Debian's npm package): only install Debian's when absent.
 if ! command -v npm >/dev/null 2>&1; then
