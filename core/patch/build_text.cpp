@@ -9,9 +9,12 @@
 #include <unordered_map>
 
 #include "core/base/errors.h"
+#include "core/base/format_number.h"
 #include "core/base/timing.h"
-#include "core/patch/check_patch.h"
 #include "core/geodesic/surface_query.h"
+#include "core/patch/check_patch.h"
+#include "core/patch/describe_intersections.h"
+#include "core/patch/offset_directions.h"
 
 namespace geotext {
 namespace {
@@ -30,28 +33,281 @@ struct UnionFind {
   void unite(int a, int b) { parent[find(a)] = find(b); }
 };
 
-// The base surface's normal at a region vertex, interpolated from the vertex normals.
-Vec3 surface_normal(const Mesh& mesh, const MeshGeometry& geom, const CutVertex& v) {
+// A region vertex's value interpolated from per-base-vertex values (`at(v)`), normalised.
+template <class At>
+Vec3 interpolate_normal(const Mesh& mesh, const MeshGeometry& geom, const CutVertex& v, At at) {
   Vec3 n(0.0);
   if (v.kind == CutVertexKind::Vertex) {
-    n = geom.vertex_normals[v.base_vertex];
+    n = at(v.base_vertex);
   } else if (v.kind == CutVertexKind::Edge) {
     auto h = mesh.halfedge_handle(OpenMesh::EdgeHandle(v.edge), 0);
-    n = (1 - v.t) * geom.vertex_normals[mesh.from_vertex_handle(h).idx()] +
-        v.t * geom.vertex_normals[mesh.to_vertex_handle(h).idx()];
+    n = (1 - v.t) * at(mesh.from_vertex_handle(h).idx()) + v.t * at(mesh.to_vertex_handle(h).idx());
   } else {
     const auto& c = geom.corners[v.face];
-    n = v.bary.x * geom.vertex_normals[c[0]] + v.bary.y * geom.vertex_normals[c[1]] +
-        v.bary.z * geom.vertex_normals[c[2]];
+    n = v.bary.x * at(c[0]) + v.bary.y * at(c[1]) + v.bary.z * at(c[2]);
   }
   double len = glm::length(n);
   return len > 0 ? n / len : Vec3(0, 0, 1);
 }
 
-std::string glyph_name(const MappedText* text, int glyph) {
-  if (text && glyph >= 0 && glyph < static_cast<int>(text->glyphs.size()))
-    return "'" + text->glyphs[glyph].text + "' (glyph " + std::to_string(glyph) + ")";
-  return "glyph " + std::to_string(glyph);
+// What every offset of the same cut shares: the fans and pieces of T_F, each triangle's
+// glyph and the base surface's normal at each region vertex.
+struct Prepared {
+  const TextRegion* region = nullptr;
+  std::vector<int> fan;           // per corner 3 tri + k of a T_F triangle: its fan class
+  std::vector<int> piece;         // per triangle: its connected piece of T_F
+  std::vector<int> glyph;         // per triangle: glyph of a T_F triangle, else -1
+  std::vector<Vec3> surface;      // per region vertex: unit base surface normal
+};
+
+Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& region,
+                 const std::vector<const MappedContour*>& contours) {
+  Prepared p;
+  p.region = &region;
+  const int R = static_cast<int>(region.triangles.size());
+  // Corners of T_F triangles joined across interior T_F edges: each class is one fan of
+  // faces around a vertex, and gets its own offset copy (so letters touching at a single
+  // vertex stay manifold).
+  std::unordered_map<uint64_t, int> tri_of_edge;
+  for (int i = 0; i < R; ++i)
+    for (int k = 0; k < 3; ++k) tri_of_edge[key(region.triangles[i][k], region.triangles[i][(k + 1) % 3])] = i;
+  UnionFind fans(3 * R), pieces(R);
+  auto corner = [&](int tri, int vert) {
+    const auto& t = region.triangles[tri];
+    return 3 * tri + (t[0] == vert ? 0 : t[1] == vert ? 1 : 2);
+  };
+  for (int i = 0; i < R; ++i) {
+    if (!region.inside[i]) continue;
+    for (int k = 0; k < 3; ++k) {
+      int u = region.triangles[i][k], v = region.triangles[i][(k + 1) % 3];
+      auto it = tri_of_edge.find(key(v, u));
+      if (it == tri_of_edge.end() || !region.inside[it->second]) continue;
+      int j = it->second;
+      fans.unite(corner(i, u), corner(j, u));
+      fans.unite(corner(i, v), corner(j, v));
+      pieces.unite(i, j);
+    }
+  }
+  p.fan.resize(3 * R);
+  for (int c = 0; c < 3 * R; ++c) p.fan[c] = fans.find(c);
+  p.piece.resize(R);
+  p.glyph.assign(R, -1);
+  for (int i = 0; i < R; ++i) {
+    p.piece[i] = pieces.find(i);
+    const int c = region.contour_of_triangle[i];
+    if (region.inside[i] && c >= 0) p.glyph[i] = contours[c]->glyph;
+  }
+  p.surface.resize(region.vertices.size());
+  for (size_t v = 0; v < region.vertices.size(); ++v)
+    p.surface[v] = interpolate_normal(mesh, geom, region.vertices[v],
+                                      [&](int b) { return geom.vertex_normals[b]; });
+  return p;
+}
+
+// One way of choosing offset directions (OffsetNormals, with Smooth's fallbacks).
+struct Field {
+  OffsetNormals mode = OffsetNormals::Vertex;
+  double radius_factor = 0;  // Smooth: times |d|
+  const char* name = "vertex";
+};
+
+// Offset direction per region vertex (Vertex, Smooth) or per piece of T_F (GlyphAverage).
+struct Directions {
+  std::vector<Vec3> at_vertex;
+  std::unordered_map<int, Vec3> at_piece;
+  bool per_piece = false;
+};
+
+Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
+                           const Field& field, double d) {
+  const TextRegion& region = *p.region;
+  Directions dir;
+  if (field.mode == OffsetNormals::GlyphAverage) {
+    dir.per_piece = true;
+    auto pos = [&](int v) { return region.vertices[v].position; };
+    for (size_t i = 0; i < region.triangles.size(); ++i) {
+      if (!region.inside[i]) continue;
+      const auto& t = region.triangles[i];
+      dir.at_piece[p.piece[i]] += glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0]));
+    }
+    for (auto& [piece, n] : dir.at_piece) n = glm::length(n) > 0 ? glm::normalize(n) : Vec3(0, 0, 1);
+    return dir;
+  }
+  if (field.mode == OffsetNormals::Vertex || d == 0) {
+    dir.at_vertex = p.surface;
+    return dir;
+  }
+  SmoothNormalsOptions so;
+  so.radius = field.radius_factor * std::abs(d);
+  const auto smooth = smoothed_vertex_normals(geom, region.replaced_faces, so);
+  dir.at_vertex.resize(region.vertices.size());
+  for (size_t v = 0; v < region.vertices.size(); ++v)
+    dir.at_vertex[v] = interpolate_normal(mesh, geom, region.vertices[v], [&](int b) {
+      auto it = smooth.find(b);
+      return it != smooth.end() ? it->second : geom.vertex_normals[b];
+    });
+  return dir;
+}
+
+struct Built {
+  TextPatch patch;
+  int folded_faces = 0;
+  std::map<int, int> folded_by_glyph;
+  int wall_faces = 0;
+  double text_area = 0;
+};
+
+// The patch for offset d along `dir`: the surface around the text, the offset copy of T_F
+// (and for text-only the copy at the surface) and the side walls.
+Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, double d,
+                 bool text_only) {
+  const TextRegion& region = *p.region;
+  const int R = static_cast<int>(region.triangles.size());
+  const int nb = static_cast<int>(mesh.n_vertices());
+  Built out;
+  TextPatch& patch = out.patch;
+  patch.base_vertex_count = nb;
+  patch.text_only = text_only;
+  auto pos = [&](int v) { return region.vertices[v].position; };
+  auto new_vertex = [&](const Vec3& q, const Vec3& n) {
+    patch.vertices.push_back(q);
+    patch.vertex_normals.push_back(n);
+    return nb + static_cast<int>(patch.vertices.size()) - 1;
+  };
+  // Region vertex -> patch vertex at its place on the surface (base vertices keep their index).
+  std::vector<int> at_surface(region.vertices.size(), -1);
+  auto surface_index = [&](int v) {
+    if (at_surface[v] < 0) {
+      const CutVertex& cv = region.vertices[v];
+      at_surface[v] = (!text_only && cv.kind == CutVertexKind::Vertex) ? cv.base_vertex
+                                                                       : new_vertex(cv.position, p.surface[v]);
+    }
+    return at_surface[v];
+  };
+  // Fan class -> patch vertices: on the surface (text-only) and offset. Shading normals: an
+  // offset copy keeps its source's normal (the top is the surface moved along a slowly
+  // varying field, or translated, so its normals at corresponding points are nearly the
+  // same); on a text-only solid the side facing into the base (the bottom) takes the negated one.
+  const double top_sign = text_only && d < 0 ? -1.0 : 1.0;
+  const double low_sign = text_only && d > 0 ? -1.0 : 1.0;
+  std::unordered_map<int, int> fan_surface, fan_offset;
+  auto offset_index = [&](int tri, int k) {
+    const int c = p.fan[3 * tri + k];
+    auto it = fan_offset.find(c);
+    if (it != fan_offset.end()) return it->second;
+    const int v = region.triangles[tri][k];
+    const Vec3 n = dir.per_piece ? dir.at_piece.at(p.piece[tri]) : dir.at_vertex[v];
+    return fan_offset[c] = new_vertex(pos(v) + d * n, top_sign * p.surface[v]);
+  };
+  auto surface_fan_index = [&](int tri, int k) {
+    if (!text_only) return surface_index(region.triangles[tri][k]);
+    const int c = p.fan[3 * tri + k];
+    auto it = fan_surface.find(c);
+    if (it != fan_surface.end()) return it->second;
+    const int v = region.triangles[tri][k];
+    return fan_surface[c] = new_vertex(pos(v), low_sign * p.surface[v]);
+  };
+  auto slot = [&](int tri, int v) {
+    const auto& t = region.triangles[tri];
+    return t[0] == v ? 0 : t[1] == v ? 1 : 2;
+  };
+  auto add_face = [&](int a, int b, int c, PatchFaceKind kind, int glyph) {
+    patch.faces.push_back({a, b, c});
+    patch.face_is_text.push_back(kind != PatchFaceKind::Surface);
+    patch.face_kind.push_back(kind);
+    patch.face_glyph.push_back(glyph);
+  };
+  for (int i = 0; i < R; ++i) {
+    const auto& t = region.triangles[i];
+    if (!region.inside[i]) {
+      if (!text_only)
+        add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Surface, -1);
+      continue;
+    }
+    out.text_area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
+    if (d == 0) {
+      add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Top, p.glyph[i]);
+      continue;
+    }
+    std::array<int, 3> top{offset_index(i, 0), offset_index(i, 1), offset_index(i, 2)};
+    // A face whose offset copy turned over relative to its source: |d| beyond the radius of
+    // curvature of the direction field there.
+    auto q = [&](int k) { return patch.vertices[top[k] - nb]; };
+    const Vec3 n0 = glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0]));
+    if (glm::dot(n0, glm::cross(q(1) - q(0), q(2) - q(0))) <= 0)
+      ++out.folded_by_glyph[p.glyph[i]], ++out.folded_faces;
+    if (!text_only) {
+      add_face(top[0], top[1], top[2], PatchFaceKind::Top, p.glyph[i]);
+      continue;
+    }
+    std::array<int, 3> low{surface_fan_index(i, 0), surface_fan_index(i, 1), surface_fan_index(i, 2)};
+    // The solid spans the surface and its offset; the outer side keeps the base orientation.
+    const auto& up = d > 0 ? top : low;
+    const auto& down = d > 0 ? low : top;
+    add_face(up[0], up[1], up[2], PatchFaceKind::Top, p.glyph[i]);
+    add_face(down[0], down[2], down[1], PatchFaceKind::Bottom, p.glyph[i]);
+  }
+  if (d != 0) {
+    for (size_t e = 0; e < region.boundary_edges.size(); ++e) {
+      if (!text_only && !region.boundary_has_outer[e]) continue;  // mesh border: stays open
+      int tri = region.boundary_triangle[e];
+      int u = region.boundary_edges[e][0], v = region.boundary_edges[e][1];
+      int ku = slot(tri, u), kv = slot(tri, v);
+      // a -> b runs along the boundary on the side that keeps the base orientation.
+      int a = surface_fan_index(tri, ku), b = surface_fan_index(tri, kv);
+      int a2 = offset_index(tri, ku), b2 = offset_index(tri, kv);
+      if (text_only && d < 0) std::swap(a, a2), std::swap(b, b2);
+      add_face(a, b, b2, PatchFaceKind::Wall, p.glyph[tri]);
+      add_face(a, b2, a2, PatchFaceKind::Wall, p.glyph[tri]);
+      out.wall_faces += 2;
+    }
+  }
+  if (!text_only) patch.replaced_faces = region.replaced_faces;
+  return out;
+}
+
+std::vector<Field> fields_for(OffsetNormals mode, double smooth_radius, double d) {
+  if (d == 0) return {{OffsetNormals::Vertex, 0, "vertex"}};
+  switch (mode) {
+    case OffsetNormals::Vertex: return {{OffsetNormals::Vertex, 0, "vertex"}};
+    case OffsetNormals::GlyphAverage: return {{OffsetNormals::GlyphAverage, 0, "average"}};
+    case OffsetNormals::Smooth: break;
+  }
+  return {{OffsetNormals::Smooth, smooth_radius, "smooth"},
+          {OffsetNormals::Smooth, 3 * smooth_radius, "smooth (wide)"},
+          {OffsetNormals::GlyphAverage, 0, "average"}};
+}
+
+// A built candidate and its exact check.
+struct Tried {
+  Built built;
+  std::vector<PatchIntersection> pairs;
+  const Field* field = nullptr;
+};
+
+// Builds the fields in order and keeps the first whose patch is free of intersections and
+// folds; failing that the first free of intersections, failing that the one with the
+// fewest intersecting pairs. Without the check, the first field.
+Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
+                 const std::vector<Field>& fields, double d, const BuildOptions& opt) {
+  std::optional<Tried> best;
+  auto better = [](const Tried& a, const Tried& b) {  // a better than b
+    if (a.pairs.empty() != b.pairs.empty()) return a.pairs.empty();
+    if (a.pairs.empty()) return a.built.folded_faces == 0 && b.built.folded_faces > 0;
+    return a.pairs.size() < b.pairs.size();
+  };
+  for (const Field& f : fields) {
+    throw_if_cancelled(opt.cancel);
+    Tried t;
+    t.field = &f;
+    t.built = make_patch(mesh, p, make_directions(mesh, geom, p, f, d), d, opt.text_only);
+    if (!opt.check_self_intersections) return t;
+    t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+    const bool done = t.pairs.empty() && t.built.folded_faces == 0;
+    if (!best || better(t, *best)) best = std::move(t);
+    if (done) break;
+  }
+  return std::move(*best);
 }
 
 }  // namespace
@@ -106,191 +362,55 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
     for (int c : region.inconsistent_contours) glyphs.insert(contours[c]->glyph);
     rep.inconsistent_glyphs.assign(glyphs.begin(), glyphs.end());
     std::string names;
-    for (int g : glyphs) names += (names.empty() ? "" : ", ") + glyph_name(text, g);
+    for (int g : glyphs) names += (names.empty() ? "" : ", ") + glyph_label(text, g);
     rep.warnings.push_back("the outlines of " + (names.empty() ? std::string("the text") : names) +
                            " do not bound a consistent region (open, or around a handle of the "
                            "mesh); which side is text was not guessed");
   }
-  auto glyph_of_triangle = [&](int i) {
-    int c = region.contour_of_triangle[i];
-    return c >= 0 ? contours[c]->glyph : -1;
-  };
 
-  // 3. Offset and stitch.
+  // 3. Offset and stitch, along the first direction field whose solid is valid. The
+  //    exact intersection check is part of choosing, so its time counts as the check's.
   throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
-  const int R = static_cast<int>(region.triangles.size());
-  const int nb = static_cast<int>(mesh.n_vertices());
-  TextPatch patch;
-  patch.base_vertex_count = nb;
-  patch.text_only = opt.text_only;
-  auto pos = [&](int v) { return region.vertices[v].position; };
-
-  // Corners of T_F triangles joined across interior T_F edges: each class is one fan of
-  // faces around a vertex, and gets its own offset copy (so letters touching at a single
-  // vertex stay manifold).
-  std::unordered_map<uint64_t, int> tri_of_edge;
-  for (int i = 0; i < R; ++i)
-    for (int k = 0; k < 3; ++k) tri_of_edge[key(region.triangles[i][k], region.triangles[i][(k + 1) % 3])] = i;
-  UnionFind fans(3 * R), pieces(R);
-  for (int i = 0; i < R; ++i) {
-    if (!region.inside[i]) continue;
-    for (int k = 0; k < 3; ++k) {
-      int u = region.triangles[i][k], v = region.triangles[i][(k + 1) % 3];
-      auto it = tri_of_edge.find(key(v, u));
-      if (it == tri_of_edge.end() || !region.inside[it->second]) continue;
-      int j = it->second;
-      auto corner = [&](int tri, int vert) {
-        const auto& t = region.triangles[tri];
-        return 3 * tri + (t[0] == vert ? 0 : t[1] == vert ? 1 : 2);
-      };
-      fans.unite(corner(i, u), corner(j, u));
-      fans.unite(corner(i, v), corner(j, v));
-      pieces.unite(i, j);
-    }
-  }
-  // Offset directions.
-  std::vector<Vec3> vertex_normal(region.vertices.size());
-  for (size_t v = 0; v < region.vertices.size(); ++v)
-    vertex_normal[v] = surface_normal(mesh, geom, region.vertices[v]);
-  std::unordered_map<int, Vec3> piece_normal;
-  if (opt.normals == OffsetNormals::GlyphAverage) {
-    for (int i = 0; i < R; ++i) {
-      if (!region.inside[i]) continue;
-      const auto& t = region.triangles[i];
-      piece_normal[pieces.find(i)] += glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0]));
-    }
-    for (auto& [p, n] : piece_normal) n = glm::length(n) > 0 ? glm::normalize(n) : Vec3(0, 0, 1);
-  }
-  auto new_vertex = [&](const Vec3& p, const Vec3& n) {
-    patch.vertices.push_back(p);
-    patch.vertex_normals.push_back(n);
-    return nb + static_cast<int>(patch.vertices.size()) - 1;
-  };
-  // Region vertex -> patch vertex at its place on the surface (base vertices keep their index).
-  std::vector<int> at_surface(region.vertices.size(), -1);
-  auto surface_index = [&](int v) {
-    if (at_surface[v] < 0) {
-      const CutVertex& cv = region.vertices[v];
-      at_surface[v] = (!opt.text_only && cv.kind == CutVertexKind::Vertex)
-                          ? cv.base_vertex
-                          : new_vertex(cv.position, vertex_normal[v]);
-    }
-    return at_surface[v];
-  };
-  // Fan class -> patch vertices: on the surface (text-only) and offset. Shading normals: an
-  // offset copy keeps its source's normal, since moving along the normals (or translating,
-  // GlyphAverage) gives a surface with the same normals at corresponding points; on a
-  // text-only solid the side facing into the base (the bottom) takes the negated one.
-  const double top_sign = opt.text_only && d < 0 ? -1.0 : 1.0;
-  const double low_sign = opt.text_only && d > 0 ? -1.0 : 1.0;
-  std::unordered_map<int, int> fan_surface, fan_offset;
-  auto corner_of = [&](int tri, int k) { return fans.find(3 * tri + k); };
-  auto offset_index = [&](int tri, int k) {
-    int c = corner_of(tri, k);
-    auto it = fan_offset.find(c);
-    if (it != fan_offset.end()) return it->second;
-    int v = region.triangles[tri][k];
-    Vec3 n = opt.normals == OffsetNormals::GlyphAverage ? piece_normal[pieces.find(tri)] : vertex_normal[v];
-    return fan_offset[c] = new_vertex(pos(v) + d * n, top_sign * vertex_normal[v]);
-  };
-  auto surface_fan_index = [&](int tri, int k) {
-    if (!opt.text_only) return surface_index(region.triangles[tri][k]);
-    int c = corner_of(tri, k);
-    auto it = fan_surface.find(c);
-    if (it != fan_surface.end()) return it->second;
-    int v = region.triangles[tri][k];
-    return fan_surface[c] = new_vertex(pos(v), low_sign * vertex_normal[v]);
-  };
-  auto slot = [&](int tri, int v) {
-    const auto& t = region.triangles[tri];
-    return t[0] == v ? 0 : t[1] == v ? 1 : 2;
-  };
-  auto add_face = [&](int a, int b, int c, PatchFaceKind kind) {
-    patch.faces.push_back({a, b, c});
-    patch.face_is_text.push_back(kind != PatchFaceKind::Surface);
-    patch.face_kind.push_back(kind);
-  };
-  for (int i = 0; i < R; ++i) {
-    const auto& t = region.triangles[i];
-    if (!region.inside[i]) {
-      if (!opt.text_only)
-        add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Surface);
-      continue;
-    }
-    rep.text_area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
-    if (d == 0) {
-      add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Top);
-      continue;
-    }
-    std::array<int, 3> top{offset_index(i, 0), offset_index(i, 1), offset_index(i, 2)};
-    if (!opt.text_only) {
-      add_face(top[0], top[1], top[2], PatchFaceKind::Top);
-      continue;
-    }
-    std::array<int, 3> low{surface_fan_index(i, 0), surface_fan_index(i, 1), surface_fan_index(i, 2)};
-    // The solid spans the surface and its offset; the outer side keeps the base orientation.
-    const auto& up = d > 0 ? top : low;
-    const auto& down = d > 0 ? low : top;
-    add_face(up[0], up[1], up[2], PatchFaceKind::Top);
-    add_face(down[0], down[2], down[1], PatchFaceKind::Bottom);
-  }
-  if (d != 0) {
-    for (size_t e = 0; e < region.boundary_edges.size(); ++e) {
-      if (!opt.text_only && !region.boundary_has_outer[e]) continue;  // mesh border: stays open
-      int tri = region.boundary_triangle[e];
-      int u = region.boundary_edges[e][0], v = region.boundary_edges[e][1];
-      int ku = slot(tri, u), kv = slot(tri, v);
-      // a -> b runs along the boundary on the side that keeps the base orientation.
-      int a = surface_fan_index(tri, ku), b = surface_fan_index(tri, kv);
-      int a2 = offset_index(tri, ku), b2 = offset_index(tri, kv);
-      if (opt.text_only && d < 0) std::swap(a, a2), std::swap(b, b2);
-      add_face(a, b, b2, PatchFaceKind::Wall);
-      add_face(a, b2, a2, PatchFaceKind::Wall);
-      rep.wall_faces += 2;
-    }
-  }
-  if (!opt.text_only) patch.replaced_faces = region.replaced_faces;
+  const Prepared prepared = prepare(mesh, geom, region, contours);
+  const std::vector<Field> fields = fields_for(opt.normals, opt.smooth_radius, d);
   rep.ms_offset = ms_since(t0);
+  t0 = Clock::now();
+  Tried chosen = build_best(mesh, geom, prepared, fields, d, opt);
+  TextPatch patch = std::move(chosen.built.patch);
+  rep.offset_field = chosen.field->name;
+  rep.text_area = chosen.built.text_area;
+  rep.wall_faces = chosen.built.wall_faces;
+  rep.folded_faces = chosen.built.folded_faces;
+  if (opt.check_self_intersections) rep.self_intersections = static_cast<int>(chosen.pairs.size());
+  rep.ms_self_intersection = ms_since(t0);
 
   // 4. Checks.
   throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
-  if (d != 0) {
-    std::map<int, int> folded_by_glyph;
-    for (int i = 0; i < R; ++i) {
-      if (!region.inside[i]) continue;
-      const auto& t = region.triangles[i];
-      Vec3 n0 = glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0]));
-      auto q = [&](int k) { return patch.vertices[offset_index(i, k) - nb]; };
-      Vec3 n1 = glm::cross(q(1) - q(0), q(2) - q(0));
-      if (glm::dot(n0, n1) <= 0) ++folded_by_glyph[glyph_of_triangle(i)], ++rep.folded_faces;
-    }
-    for (const auto& [g, count] : folded_by_glyph)
-      rep.warnings.push_back("offset " + std::to_string(d) + " exceeds the " +
-                             std::string(d > 0 ? "concave" : "convex") +
-                             " radius of the surface under " + glyph_name(text, g) + ": " +
-                             std::to_string(count) + " text faces turn over");
-  }
+  for (const auto& [g, count] : chosen.built.folded_by_glyph)
+    rep.warnings.push_back("offset " + format_number(d) + " exceeds the " +
+                           std::string(d > 0 ? "concave" : "convex") + " radius of the surface under " +
+                           glyph_label(text, g) + ": " + std::to_string(count) + " text faces turn over");
   if (d < 0 && opt.query) {
     rep.thickness_checked = true;
     std::map<int, double> thinnest;
-    for (int i = 0; i < R; ++i) {
+    for (size_t i = 0; i < region.triangles.size(); ++i) {
       if (!region.inside[i]) continue;
       for (int k = 0; k < 3; ++k) {
         int v = region.triangles[i][k];
-        Vec3 n = vertex_normal[v];
+        Vec3 n = prepared.surface[v];
         double eps = 1e-7 * diag;
-        auto hit = opt.query->pick(pos(v) - eps * n, -n, std::abs(d));
+        auto hit = opt.query->pick(region.vertices[v].position - eps * n, -n, std::abs(d));
         if (!hit) continue;
-        int g = glyph_of_triangle(i);
+        int g = prepared.glyph[i];
         auto it = thinnest.find(g);
         if (it == thinnest.end() || hit->distance < it->second) thinnest[g] = hit->distance + eps;
       }
     }
     for (const auto& [g, thick] : thinnest)
-      rep.warnings.push_back("engraving " + std::to_string(-d) + " deep under " + glyph_name(text, g) +
-                             " goes through the part, which is only " + std::to_string(thick) +
+      rep.warnings.push_back("engraving " + format_number(-d) + " deep under " + glyph_label(text, g) +
+                             " goes through the part, which is only " + format_number(thick) +
                              " thick there");
   }
   PatchTopology topo = check_patch_topology(mesh, patch);
@@ -298,15 +418,33 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   rep.manifold = topo.manifold;
   rep.volume_change = patch_volume_change(mesh, patch);
   rep.ms_checks = ms_since(t0);
+
   if (opt.check_self_intersections) {
-    throw_if_cancelled(opt.cancel);
-    t0 = Clock::now();
-    rep.self_intersections = count_patch_self_intersections(mesh, patch, opt.query);
-    if (rep.self_intersections > 0)
-      rep.warnings.push_back("the built text intersects itself or the mesh (" +
-                             std::to_string(rep.self_intersections) +
-                             " triangle pairs): the offset is larger than the local feature size");
-    rep.ms_self_intersection = ms_since(t0);
+    rep.valid_solid = chosen.pairs.empty() && topo.seamless && topo.manifold;
+    if (!chosen.pairs.empty()) {
+      patch.face_intersects.assign(patch.faces.size(), 0);
+      for (const PatchIntersection& x : chosen.pairs) {
+        patch.face_intersects[x.patch_face] = 1;
+        if (!x.other_is_base) patch.face_intersects[x.other] = 1;
+      }
+      rep.collisions = describe_intersections(mesh, geom, patch, chosen.pairs, text);
+      if (opt.find_max_valid_offset && d != 0) {
+        // Bisection on |offset|: the cut and the labels stay, only the offset is rebuilt.
+        t0 = Clock::now();
+        double lo = 0, hi = std::abs(d);
+        const double sign = d > 0 ? 1.0 : -1.0;
+        for (int step = 0; step < 10; ++step) {
+          const double mid = 0.5 * (lo + hi);
+          Tried t = build_best(mesh, geom, prepared, fields_for(opt.normals, opt.smooth_radius, sign * mid),
+                               sign * mid, opt);
+          (t.pairs.empty() ? lo : hi) = mid;
+        }
+        rep.max_valid_offset = sign * lo;
+        rep.ms_self_intersection += ms_since(t0);
+      }
+      rep.invalid_reason = intersection_message(rep.collisions, text, d, rep.max_valid_offset);
+      rep.warnings.push_back(rep.invalid_reason);
+    }
   }
   rep.patch_vertices = static_cast<int>(patch.vertices.size());
   rep.patch_faces = static_cast<int>(patch.faces.size());

@@ -1,11 +1,15 @@
 // Emboss / engrave / imprint / text-only (paper §3.3, "text generation", and Fig. 8): cut the
 // mapped outlines into the mesh (core/cut), label T_F by the nonzero winding rule, move T_F
-// along the surface normal by the signed offset d and stitch side walls between each
+// by the signed offset d along a direction field and stitch side walls between each
 // boundary vertex of V_pair and its copy. The base mesh is never modified: the result is a
 // TextPatch (core/patch/text_patch.h); apply_patch turns it into the output mesh.
+// Every patch is judged by an exact intersection check against itself and the surface near
+// it (core/patch/find_intersections.h); an invalid one says what collides where and the
+// largest offset of the same sign that is valid (docs/ARCHITECTURE.md, "Output checks").
 #pragma once
 
 #include <atomic>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,20 +24,37 @@ namespace geotext {
 class SurfaceQuery;
 
 enum class OffsetNormals {
-  Vertex,        // per-vertex normals of the base surface: the text keeps its curvature
+  Vertex,        // per-vertex normals of the base surface: folds where |d| exceeds the
+                 // radius of curvature, which on a scan is the size of its noise
   GlyphAverage,  // the paper's choice: one area-weighted normal per connected piece of text
+                 // (a translation: the top never folds, but does not follow the relief)
+  Smooth,        // normals smoothed over a radius of smooth_radius x |d|
+                 // (core/patch/offset_directions.h); where that still intersects, a 3x wider
+                 // radius, then the paper's average, and the first valid one is kept
+};
+
+// One glyph's part in an intersection of the built solid.
+struct GlyphCollision {
+  int glyph = -1;     // MappedContour::glyph, -1 = the cut surface around the text
+  std::string with;   // "itself", "glyph 'G' (glyph 0)", "the far side of a thin part",
+                      // "a nearby surface", "a degenerate triangle"
+  int pairs = 0;      // intersecting triangle pairs
 };
 
 struct BuildOptions {
   double offset = 0.0;     // mesh units; > 0 emboss, < 0 engrave, 0 imprint (conventions.h)
   bool text_only = false;  // true: a separate watertight solid (needs offset != 0)
-  OffsetNormals normals = OffsetNormals::Vertex;
+  OffsetNormals normals = OffsetNormals::Smooth;
+  double smooth_radius = 2.0;  // Smooth: the smoothing radius, times |offset|
   CutOptions cut;
   LabelOptions label;
   // Ray queries on the base mesh for the thickness check of engravings; without one the
   // check is skipped (BuildReport::thickness_checked = false).
   const SurfaceQuery* query = nullptr;
   bool check_self_intersections = true;  // test the patch against itself and its surroundings
+  // When the patch intersects: find the largest offset of the same sign that is valid by
+  // bisection on the patch (BuildReport::max_valid_offset).
+  bool find_max_valid_offset = true;
   // Cooperative cancellation (PipelineOptions::cancel): checked between the steps (cut,
   // label, offset, checks, self-intersection); once *cancel is true, throws Cancelled.
   const std::atomic<bool>* cancel = nullptr;
@@ -61,7 +82,17 @@ struct BuildReport {
   std::vector<int> inconsistent_glyphs;  // glyphs (MappedContour::glyph) where it failed, sorted
   bool seamless = false;        // every patch edge meets exactly one opposite edge, same orientation
   bool manifold = false;        // every patch vertex has a single fan of faces
-  int self_intersections = -1;  // triangle pairs in and around the patch; -1 = not checked
+  int self_intersections = -1;  // intersecting triangle pairs in and around the patch (exact);
+                                // -1 = not checked
+  bool valid_solid = false;     // checked: no intersecting pair, seamless and manifold
+  std::vector<GlyphCollision> collisions;  // what intersects, per glyph (empty when valid)
+  // When not valid and searched: the largest offset of the same sign (|.| <= |offset|) whose
+  // patch is valid, found by bisection (0: none, not even a small one).
+  std::optional<double> max_valid_offset;
+  std::string offset_field;     // the direction field used: "vertex", "average", "smooth",
+                                // "smooth (wide)" (Smooth falls back in that order)
+  std::string invalid_reason;   // when not valid: one sentence naming glyphs, what collides
+                                // and the largest valid offset (for an error message)
   int folded_faces = 0;         // offset faces whose normal turned over (d beyond a curvature radius)
   bool thickness_checked = false;
   std::vector<std::string> warnings;  // name the glyph

@@ -28,9 +28,10 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch);
 // the replaced faces only); for a text-only patch, the solid's volume.
 double patch_volume_change(const Mesh& base, const TextPatch& patch);
 
-// Pairs (i, j), i < j, of triangles that intersect beyond touching along shared vertices or
-// edges. Only pairs with at least one index >= first_checked are tested (so a ring of
-// context triangles can sit before the ones under test). Tolerance relative to the size.
+// Pairs (i, j), i <= j, of triangles that intersect beyond the vertices and edges they share,
+// decided exactly (core/patch/find_intersections.h; (i, i): triangle i is degenerate). Only
+// pairs with at least one index >= first_checked are tested, so a ring of context triangles
+// can sit before the ones under test.
 std::vector<std::pair<int, int>> find_self_intersections(
     const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles,
     int first_checked = 0);
@@ -38,9 +39,20 @@ std::vector<std::pair<int, int>> find_self_intersections(
 // All intersecting face pairs of a mesh.
 std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh);
 
-// The patch against itself and against the kept base faces whose box meets the patch's box:
-// the number of intersecting pairs. With `query` the nearby faces come from its BVH (cost
-// bounded by the text region); without it, from a scan of every face box.
+// One intersecting pair of the output around a patch.
+struct PatchIntersection {
+  int patch_face = -1;         // a face of the patch
+  int other = -1;              // another patch face, or a kept base face (other_is_base)
+  bool other_is_base = false;  // other == patch_face: the patch face is degenerate
+};
+
+// The patch against itself and against the kept base faces near it, decided exactly: every
+// pair that makes the output self-intersect there. With `query` the nearby faces come from
+// its BVH (cost bounded by the text region); without it, from a scan of every face box.
+std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const TextPatch& patch,
+                                                        const SurfaceQuery* query = nullptr);
+
+// The number of those pairs.
 int count_patch_self_intersections(const Mesh& base, const TextPatch& patch,
                                    const SurfaceQuery* query = nullptr);
 

@@ -37,6 +37,11 @@ struct TextPatch {
   std::vector<std::array<int, 3>> faces;   // in patch vertex indices, oriented like the base
   std::vector<uint8_t> face_is_text;       // per patch face: 1 = text (top or wall), 0 = base surface
   std::vector<PatchFaceKind> face_kind;    // per patch face (or empty for a patch made by hand)
+  std::vector<int> face_glyph;             // per patch face: the glyph (MappedContour::glyph) it
+                                           // belongs to, -1 for the surface around the text
+                                           // (or empty for a patch made by hand)
+  std::vector<uint8_t> face_intersects;    // per patch face: 1 = in an intersecting pair of the
+                                           // exact output check (empty = none or unchecked)
   bool text_only = false;                  // true: faces form a separate watertight text solid
                                            // (replaced_faces empty, no base vertices referenced)
 };

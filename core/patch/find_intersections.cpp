@@ -1,0 +1,105 @@
+// Exact triangle-pair tests (see the header). The pair rules follow
+// CGAL::Polygon_mesh_processing::self_intersections (CGAL 5.5, do_faces_intersect), here on
+// shared vertex indices rather than halfedges, so a soup cut out of a mesh is judged as the
+// mesh would be.
+#include "core/patch/find_intersections.h"
+
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+
+namespace geotext {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int,
+                                                      CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
+
+struct Soup {
+  std::vector<Point> points;
+  const std::vector<std::array<int, 3>>* triangles;
+  const Point& at(int t, int k) const { return points[(*triangles)[t][k]]; }
+};
+
+// True when triangles a and b (non-degenerate) intersect beyond the corners they share.
+bool pair_intersects(const Soup& soup, int a, int b) {
+  const auto& ta = (*soup.triangles)[a];
+  const auto& tb = (*soup.triangles)[b];
+  int shared = 0, ia = -1, ib = -1;  // ia / ib: the slot of one shared corner in a / b
+  int shared_a[2] = {-1, -1};        // slots in a of the shared corners (first two)
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (ta[i] == tb[j]) {
+        if (shared < 2) shared_a[shared] = i;
+        ++shared;
+        ia = i, ib = j;
+      }
+  if (shared == 3) return true;  // the same triangle twice (either orientation): they overlap
+  if (shared == 2) {
+    // Shared edge p-q; r and s are the corners opposite it in a and b. They overlap only
+    // when the four points are coplanar and r, s lie on the same side of p-q.
+    const int r_slot = 3 - shared_a[0] - shared_a[1];
+    const Point& p = soup.at(a, shared_a[0]);
+    const Point& q = soup.at(a, shared_a[1]);
+    const Point& r = soup.at(a, r_slot);
+    const Point* s = nullptr;
+    for (int j = 0; j < 3; ++j)
+      if (tb[j] != ta[shared_a[0]] && tb[j] != ta[shared_a[1]]) s = &soup.at(b, j);
+    return CGAL::coplanar(p, q, r, *s) && CGAL::coplanar_orientation(p, q, r, *s) == CGAL::POSITIVE;
+  }
+  const K::Triangle_3 A(soup.at(a, 0), soup.at(a, 1), soup.at(a, 2));
+  const K::Triangle_3 B(soup.at(b, 0), soup.at(b, 1), soup.at(b, 2));
+  if (shared == 1) {
+    // Beyond the shared corner, the intersection reaches the edge opposite it in a or in b.
+    const K::Segment_3 opposite_a(soup.at(a, (ia + 1) % 3), soup.at(a, (ia + 2) % 3));
+    const K::Segment_3 opposite_b(soup.at(b, (ib + 1) % 3), soup.at(b, (ib + 2) % 3));
+    return CGAL::do_intersect(A, opposite_b) || CGAL::do_intersect(B, opposite_a);
+  }
+  return CGAL::do_intersect(A, B);
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& positions,
+                                                    const std::vector<std::array<int, 3>>& triangles,
+                                                    int first_tested) {
+  std::vector<std::pair<int, int>> out;
+  Soup soup{{}, &triangles};
+  soup.points.reserve(positions.size());
+  for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
+  const int n = static_cast<int>(triangles.size());
+  first_tested = std::clamp(first_tested, 0, n);
+
+  std::vector<Box> context, tested;
+  context.reserve(first_tested);
+  tested.reserve(n - first_tested);
+  for (int i = 0; i < n; ++i) {
+    const Point &p = soup.at(i, 0), &q = soup.at(i, 1), &r = soup.at(i, 2);
+    if (CGAL::collinear(p, q, r)) {
+      if (i >= first_tested) out.push_back({i, i});
+      continue;
+    }
+    (i < first_tested ? context : tested).push_back(Box(p.bbox() + q.bbox() + r.bbox(), i));
+  }
+  std::vector<const Box*> context_ptr, tested_ptr;
+  for (const Box& b : context) context_ptr.push_back(&b);
+  for (const Box& b : tested) tested_ptr.push_back(&b);
+
+  auto report = [&](const Box* x, const Box* y) {
+    const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
+    if (pair_intersects(soup, a, b)) out.push_back({a, b});
+  };
+  CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(), report);
+  if (!context_ptr.empty() && !tested_ptr.empty())
+    CGAL::box_intersection_d(tested_ptr.begin(), tested_ptr.end(), context_ptr.begin(),
+                             context_ptr.end(), report);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+}  // namespace geotext

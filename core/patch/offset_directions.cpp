@@ -1,0 +1,104 @@
+// Smoothed offset directions (see the header).
+#include "core/patch/offset_directions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace geotext {
+namespace {
+
+Vec3 centroid(const MeshGeometry& geom, int f) {
+  const auto& c = geom.corners[f];
+  return (geom.positions[c[0]] + geom.positions[c[1]] + geom.positions[c[2]]) / 3.0;
+}
+
+}  // namespace
+
+std::unordered_map<int, Vec3> smoothed_vertex_normals(const MeshGeometry& geom,
+                                                      const std::vector<int>& faces,
+                                                      const SmoothNormalsOptions& options) {
+  // Faces within reach, by a Dijkstra over face adjacency from the text's faces.
+  const double h = std::max(geom.mean_edge_length, 1e-300);
+  const double reach = 2.0 * options.radius + 2.0 * geom.max_edge_length;
+  std::unordered_map<int, int> local;  // base face -> local index
+  std::vector<int> face_of;
+  std::vector<double> dist;
+  using Entry = std::pair<double, int>;  // (distance, local index)
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  auto reach_face = [&](int f, double d) {
+    auto [it, fresh] = local.emplace(f, static_cast<int>(face_of.size()));
+    if (fresh) {
+      face_of.push_back(f);
+      dist.push_back(d);
+    } else if (d < dist[it->second]) {
+      dist[it->second] = d;
+    } else {
+      return;
+    }
+    queue.push({d, it->second});
+  };
+  for (int f : faces) reach_face(f, 0.0);
+  while (!queue.empty()) {
+    auto [d, i] = queue.top();
+    queue.pop();
+    if (d > dist[i]) continue;
+    const int f = face_of[i];
+    const Vec3 c = centroid(geom, f);
+    for (int g : geom.neighbor[f]) {
+      if (g < 0) continue;
+      const double dg = d + glm::length(centroid(geom, g) - c);
+      if (dg <= reach) reach_face(g, dg);
+    }
+  }
+  const int n = static_cast<int>(face_of.size());
+
+  // Diffusion of the area-weighted normals: a lazy random walk over face adjacency. Each
+  // step moves a face's weight across one of its (up to) three edges with probability 3/4,
+  // a step of about h / sqrt(3), so after k steps the kernel's variance per axis is about
+  // k h^2 / 8; k = 2 (radius / h)^2 gives a standard deviation of radius / 2.
+  std::vector<std::array<int, 3>> adj(n);
+  for (int i = 0; i < n; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const int g = geom.neighbor[face_of[i]][k];
+      auto it = g >= 0 ? local.find(g) : local.end();
+      adj[i][k] = it == local.end() ? -1 : it->second;
+    }
+  std::vector<Vec3> w(n), next(n);
+  for (int i = 0; i < n; ++i) w[i] = geom.face_area[face_of[i]] * geom.frames[face_of[i]].n;
+  const double ratio = options.radius / h;
+  const int steps = static_cast<int>(
+      std::clamp(std::ceil(2.0 * ratio * ratio), 0.0, static_cast<double>(options.max_iterations)));
+  for (int s = 0; s < steps; ++s) {
+    for (int i = 0; i < n; ++i) {
+      Vec3 sum = w[i];
+      int count = 1;
+      for (int j : adj[i])
+        if (j >= 0) sum += w[j], ++count;
+      next[i] = sum / static_cast<double>(count);
+    }
+    std::swap(w, next);
+  }
+
+  // Vertex normals: angle-weighted averages of the smoothed face normals around each corner.
+  std::unordered_map<int, Vec3> out;
+  std::vector<int> around;
+  for (int f : faces)
+    for (int v : geom.corners[f]) {
+      if (out.count(v)) continue;
+      around.clear();
+      vertex_faces(geom, v, around);
+      Vec3 sum(0.0);
+      for (int g : around) {
+        auto it = local.find(g);
+        const Vec3 fn = it == local.end() ? geom.frames[g].n : w[it->second];
+        const double len = glm::length(fn);
+        if (len > 0) sum += geom.corner_angle[g][corner_of(geom, g, v)] * (fn / len);
+      }
+      const double len = glm::length(sum);
+      out[v] = len > 0 ? sum / len : geom.vertex_normals[v];
+    }
+  return out;
+}
+
+}  // namespace geotext

@@ -1,0 +1,134 @@
+// The exact triangle-pair check: folds that share a vertex or an edge are found, and
+// triangles that only touch along what they share are not. Each case has a known answer
+// by construction (coordinates chosen so every predicate is exact in double).
+#include "core/patch/find_intersections.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/patch/check_patch.h"
+
+namespace geotext {
+namespace {
+
+using Pairs = std::vector<std::pair<int, int>>;
+using Tris = std::vector<std::array<int, 3>>;
+
+// A flat fan of six triangles around vertex 0 at the origin, in the plane z = 0, ring
+// vertices 1..6 on the unit hexagon, oriented counter-clockwise seen from +z.
+std::vector<Vec3> hexagon_fan(Tris& tris) {
+  std::vector<Vec3> pos{{0, 0, 0}};
+  for (int k = 0; k < 6; ++k) {
+    const double a = k * M_PI / 3;
+    pos.push_back({std::cos(a), std::sin(a), 0});
+  }
+  for (int k = 0; k < 6; ++k) tris.push_back({0, 1 + k, 1 + (k + 1) % 6});
+  return pos;
+}
+
+TEST(FindIntersections, FlatFanTouchesOnlyAlongSharedEdgesAndVertex) {
+  Tris tris;
+  auto pos = hexagon_fan(tris);
+  EXPECT_TRUE(find_intersections(pos, tris).empty());
+}
+
+// The fold seen around a single vertex on a CAD part: a patch face sharing the fan's centre
+// (only that vertex) is folded back into the plane over a base face. Every pair shares the
+// centre, which a test that skips shared-vertex pairs misses.
+TEST(FindIntersections, FoldOverAFanSharingOnlyTheCentreIsFound) {
+  Tris tris;
+  auto pos = hexagon_fan(tris);
+  const int first = static_cast<int>(tris.size());
+  // New vertices 7, 8 inside the sector of base faces 0 and 1, in the plane.
+  pos.push_back({0.5, 0.1, 0});
+  pos.push_back({0.3, 0.5, 0});
+  tris.push_back({0, 8, 7});  // reversed orientation: folded over, coplanar with the fan
+  Pairs p = find_intersections(pos, tris, first);
+  ASSERT_FALSE(p.empty());
+  for (auto [a, b] : p) {
+    EXPECT_LT(a, first);  // a base face ...
+    EXPECT_EQ(b, first);  // ... against the folded patch face
+  }
+}
+
+// The same fold lifted out of the plane: one new corner below, one above, so the opposite
+// edge pierces a base face (non-coplanar, shared vertex).
+TEST(FindIntersections, NonCoplanarFoldThroughASharedVertexIsFound) {
+  Tris tris;
+  auto pos = hexagon_fan(tris);
+  const int first = static_cast<int>(tris.size());
+  pos.push_back({0.5, 0.25, -0.25});
+  pos.push_back({0.5, 0.25, 0.25});
+  tris.push_back({0, 7, 8});
+  Pairs p = find_intersections(pos, tris, first);
+  ASSERT_EQ(p.size(), 1u);
+  EXPECT_EQ(p[0], std::make_pair(0, first));  // base face 0 holds the pierced point (0.5, 0.25)
+}
+
+// A patch face standing straight up on the fan's centre meets the fan only there: legal.
+TEST(FindIntersections, FaceStandingOnTheSharedVertexIsNotReported) {
+  Tris tris;
+  auto pos = hexagon_fan(tris);
+  const int first = static_cast<int>(tris.size());
+  pos.push_back({0.5, 0.2, 1});
+  pos.push_back({0.3, 0.5, 1});
+  tris.push_back({0, 7, 8});
+  EXPECT_TRUE(find_intersections(pos, tris, first).empty());
+}
+
+// Two triangles sharing an edge: folded flat onto each other they overlap; opened to any
+// dihedral angle, or unfolded flat, they do not.
+TEST(FindIntersections, SharedEdgeIntersectsOnlyWhenFoldedFlat) {
+  std::vector<Vec3> pos{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.5, 0}, {0, -1, 0}, {0.5, 0, 1}};
+  EXPECT_EQ(find_intersections(pos, Tris{{0, 1, 2}, {1, 0, 3}}), (Pairs{{0, 1}}));  // same side, flat
+  EXPECT_TRUE(find_intersections(pos, Tris{{0, 1, 2}, {1, 0, 4}}).empty());      // opposite sides, flat
+  EXPECT_TRUE(find_intersections(pos, Tris{{0, 1, 2}, {1, 0, 5}}).empty());      // a dihedral angle
+}
+
+// Touching is intersecting when nothing is shared by index: a coincident vertex with its own
+// index, a vertex lying on another triangle, a duplicated face.
+TEST(FindIntersections, TouchingWithoutSharingIsReported) {
+  std::vector<Vec3> pos{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 0}, {-1, 0, 0}, {0, -1, 0},
+                        {0.25, 0.25, 0}, {0.25, 0.25, 1}, {1, 1, 1}};
+  EXPECT_EQ(find_intersections(pos, Tris{{0, 1, 2}, {3, 4, 5}}), (Pairs{{0, 1}}));  // coincident corners
+  EXPECT_EQ(find_intersections(pos, Tris{{0, 1, 2}, {6, 7, 8}}), (Pairs{{0, 1}}));  // corner on a face
+  EXPECT_EQ(find_intersections(pos, Tris{{0, 1, 2}, {0, 2, 1}}), (Pairs{{0, 1}}));  // duplicate, flipped
+}
+
+TEST(FindIntersections, DegenerateTestedTriangleIsReportedAndContextOnesAreSkipped) {
+  std::vector<Vec3> pos{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
+  Tris tris{{0, 1, 2}, {4, 5, 6}, {0, 1, 2}};  // collinear context, a far triangle, collinear tested
+  EXPECT_EQ(find_intersections(pos, tris, 1), (Pairs{{2, 2}}));
+}
+
+TEST(FindIntersections, ContextPairsAreNotTested) {
+  std::vector<Vec3> pos{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 1}, {1, 1, 0},
+                        {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
+  // Triangles 0 and 1 pierce each other but are both context; 2 is far from both.
+  Tris tris{{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+  EXPECT_TRUE(find_intersections(pos, tris, 2).empty());
+  EXPECT_EQ(find_intersections(pos, tris, 1), (Pairs{{0, 1}}));
+}
+
+// The mesh-level entry point sees the same: two separate tetrahedra are clean, and moved
+// into each other they are not (every face pair within one tetrahedron shares an edge).
+TEST(FindIntersections, MeshEntryPointOnTwoTetrahedra) {
+  Mesh m;
+  std::vector<Mesh::VertexHandle> v;
+  for (double x : {0.0, 5.0})
+    for (Vec3 p : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)})
+      v.push_back(m.add_vertex(Mesh::Point(p.x + x, p.y, p.z)));
+  for (int o : {0, 4}) {
+    m.add_face(v[o + 0], v[o + 2], v[o + 1]);
+    m.add_face(v[o + 0], v[o + 1], v[o + 3]);
+    m.add_face(v[o + 0], v[o + 3], v[o + 2]);
+    m.add_face(v[o + 1], v[o + 2], v[o + 3]);
+  }
+  EXPECT_TRUE(find_self_intersections(m).empty());
+  for (int k = 4; k < 8; ++k) m.set_point(v[k], m.point(v[k]) - Mesh::Point(4.8, -0.1, -0.1));
+  EXPECT_FALSE(find_self_intersections(m).empty());
+}
+
+}  // namespace
+}  // namespace geotext
