@@ -38,6 +38,18 @@ geotext_test_suite(geotext_editor_tests editor)
 if(TARGET geotext_editor_tests)
   target_sources(geotext_editor_tests PRIVATE ${editor_logic})
 endif()
+# The independent judge of output solids (tests/tools/check_solid.cpp): CGAL only, no
+# GeoText code, so what it says about GeoText's files does not rest on GeoText's own checks.
+add_executable(geotext_check_solid ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_solid.cpp)
+target_link_libraries(geotext_check_solid PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json
+  geotext_warnings)
+set_target_properties(geotext_check_solid PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+geotext_test_suite(geotext_tools_tests tools)
+if(TARGET geotext_tools_tests)
+  add_dependencies(geotext_tools_tests geotext geotext_check_solid)
+  target_compile_definitions(geotext_tools_tests PRIVATE
+    GEOTEXT_CHECK_SOLID="$<TARGET_FILE:geotext_check_solid>")
+endif()
 if(GEOTEXT_BUILD_EDITOR)
   # Real input under Xvfb with xdotool; exit code 77 = skipped (tools not installed).
   add_test(NAME gui.xdotool_three_points
