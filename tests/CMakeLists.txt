@@ -50,6 +50,15 @@ if(TARGET geotext_tools_tests)
   target_compile_definitions(geotext_tools_tests PRIVATE
     GEOTEXT_CHECK_SOLID="$<TARGET_FILE:geotext_check_solid>")
 endif()
+# Random placements (scripts/reliability_sweep.py, fixed seed) on the shared meshes when
+# present and the procedural shapes, every output judged by geotext_check_solid: fails on a
+# crash, hang, left file or invalid solid written with exit 0, or under 95 % valid solids.
+# About a minute on 2 cores; the long timeout is for sanitizer builds. 77 = no numpy.
+add_test(NAME reliability.sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/reliability_sweep_test.sh
+                 $<TARGET_FILE:geotext> $<TARGET_FILE:geotext_check_solid>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reliability_sweep)
+set_tests_properties(reliability.sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 if(GEOTEXT_BUILD_EDITOR)
   # Real input under Xvfb with xdotool; exit code 77 = skipped (tools not installed).
   add_test(NAME gui.xdotool_three_points

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# ctest reliability.sweep: scripts/reliability_sweep.py with a fixed seed over the shared
+# meshes (when ../shared/meshes is present) and the procedural shapes. Fails on any crash,
+# hang, left file or invalid solid written with exit 0, and below 95 % valid solids on
+# valid-solid inputs. Failed cases are kept in OUT_DIR. Exit 77 (skipped) without numpy.
+# Usage: reliability_sweep_test.sh GEOTEXT CHECKER OUT_DIR
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+[ -x /usr/bin/python3 ] || { echo "skipped: /usr/bin/python3 is not installed"; exit 77; }
+/usr/bin/python3 -c "import numpy" 2>/dev/null ||
+  { echo "skipped: python3-numpy is not installed"; exit 77; }
+rm -rf "$3" && mkdir -p "$3"
+exec /usr/bin/python3 "$here/../../scripts/reliability_sweep.py" --geotext "$1" --checker "$2" \
+  --count 30 --seed 7 --jobs 2 --max-faces 150000 --min-valid 0.95 --timeout 60 \
+  --out-dir "$3" --json "$3/summary.json"
