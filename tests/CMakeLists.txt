@@ -53,12 +53,20 @@ endif()
 # Random placements (scripts/reliability_sweep.py, fixed seed) on the shared meshes when
 # present and the procedural shapes, every output judged by geotext_check_solid: fails on a
 # crash, hang, left file or invalid solid written with exit 0, or under 95 % valid solids.
-# About a minute on 2 cores; the long timeout is for sanitizer builds. 77 = no numpy.
+# About a minute on 2 cores (RelWithDebInfo); a sanitizer build gets five times the time per
+# command and in all. 77 = skipped (no numpy).
+if(GEOTEXT_SANITIZE)
+  set(sweep_command_timeout 300)
+  set(sweep_timeout 2400)
+else()
+  set(sweep_command_timeout 60)
+  set(sweep_timeout 480)
+endif()
 add_test(NAME reliability.sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/reliability_sweep_test.sh
                  $<TARGET_FILE:geotext> $<TARGET_FILE:geotext_check_solid>
-                 ${CMAKE_CURRENT_BINARY_DIR}/reliability_sweep)
-set_tests_properties(reliability.sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+                 ${CMAKE_CURRENT_BINARY_DIR}/reliability_sweep ${sweep_command_timeout})
+set_tests_properties(reliability.sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${sweep_timeout})
 if(GEOTEXT_BUILD_EDITOR)
   # Real input under Xvfb with xdotool; exit code 77 = skipped (tools not installed).
   add_test(NAME gui.xdotool_three_points
