@@ -435,7 +435,8 @@ def parse_args(argv):
     if "--" in argv:
         cut = argv.index("--")
         argv, extra = argv[:cut], argv[cut + 1:]
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--meshes", nargs="*", default=None,
                    help="mesh files (default: every *.ply in ../shared/meshes)")
     p.add_argument("--shapes", default=",".join(SHAPES),
@@ -444,10 +445,12 @@ def parse_args(argv):
     p.add_argument("--max-faces", type=int, default=None,
                    help="leave out meshes with more faces than this")
     p.add_argument("--count", type=int, default=150, help="placements (default 150)")
-    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--seed", type=int, default=1, help="the sweep's seed (default 1)")
     p.add_argument("--jobs", type=int, default=1, help="placements run at once (default 1)")
-    p.add_argument("--geotext", default=os.path.join(REPO, "build", "bin", "geotext"))
-    p.add_argument("--checker", default=os.path.join(REPO, "build", "bin", "geotext_check_solid"))
+    p.add_argument("--geotext", default=os.path.join(REPO, "build", "bin", "geotext"),
+                   help="the geotext binary (default: build/bin/geotext)")
+    p.add_argument("--checker", default=os.path.join(REPO, "build", "bin", "geotext_check_solid"),
+                   help="the checker binary (default: build/bin/geotext_check_solid)")
     p.add_argument("--out-dir", help="keep every case that is neither valid nor refused here")
     p.add_argument("--imprint-fraction", type=float, default=0.1,
                    help="share of placements with offset 0 (default 0.1)")
