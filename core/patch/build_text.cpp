@@ -1,6 +1,7 @@
 // Emboss / engrave / imprint / text-only patches (see the header).
 #include "core/patch/build_text.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -58,6 +59,11 @@ struct Prepared {
   std::vector<int> piece;         // per triangle: its connected piece of T_F
   std::vector<int> glyph;         // per triangle: glyph of a T_F triangle, else -1
   std::vector<Vec3> surface;      // per region vertex: unit base surface normal
+  // Per fan class at a pinch (a vertex where T_F touches itself, so that its fans get
+  // separate copies): a small step from the vertex into that fan. Coincident copies would
+  // touch, which is an intersection of the solid; stepped apart, each fan's walls meet the
+  // others only at the shared surface vertex.
+  std::unordered_map<int, Vec3> pinch_step;
 };
 
 Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& region,
@@ -96,6 +102,38 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
     p.piece[i] = pieces.find(i);
     const int c = region.contour_of_triangle[i];
     if (region.inside[i] && c >= 0) p.glyph[i] = contours[c]->glyph;
+  }
+  // Pinches: region vertices whose T_F corners fall in more than one fan.
+  std::unordered_map<int, std::vector<int>> fans_at;  // region vertex -> its fan classes
+  for (int i = 0; i < R; ++i) {
+    if (!region.inside[i]) continue;
+    for (int k = 0; k < 3; ++k) {
+      auto& list = fans_at[region.triangles[i][k]];
+      const int c = p.fan[3 * i + k];
+      if (std::find(list.begin(), list.end(), c) == list.end()) list.push_back(c);
+    }
+  }
+  std::unordered_map<int, std::pair<Vec3, int>> fan_centroid;  // fan class -> (sum, count)
+  for (int i = 0; i < R; ++i) {
+    if (!region.inside[i]) continue;
+    for (int k = 0; k < 3; ++k) {
+      if (fans_at[region.triangles[i][k]].size() < 2) continue;
+      const auto& t = region.triangles[i];
+      auto& [sum, count] = fan_centroid[p.fan[3 * i + k]];
+      sum += (region.vertices[t[0]].position + region.vertices[t[1]].position +
+              region.vertices[t[2]].position) / 3.0;
+      ++count;
+    }
+  }
+  for (int i = 0; i < R; ++i) {
+    if (!region.inside[i]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int c = p.fan[3 * i + k];
+      auto it = fan_centroid.find(c);
+      if (it == fan_centroid.end() || p.pinch_step.count(c)) continue;
+      const Vec3 centre = it->second.first / static_cast<double>(it->second.second);
+      p.pinch_step[c] = 0.02 * (centre - region.vertices[region.triangles[i][k]].position);
+    }
   }
   p.surface.resize(region.vertices.size());
   for (size_t v = 0; v < region.vertices.size(); ++v)
@@ -191,13 +229,17 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
   const double top_sign = text_only && d < 0 ? -1.0 : 1.0;
   const double low_sign = text_only && d > 0 ? -1.0 : 1.0;
   std::unordered_map<int, int> fan_surface, fan_offset;
+  auto pinch = [&](int fan) {
+    auto it = p.pinch_step.find(fan);
+    return it == p.pinch_step.end() ? Vec3(0.0) : it->second;
+  };
   auto offset_index = [&](int tri, int k) {
     const int c = p.fan[3 * tri + k];
     auto it = fan_offset.find(c);
     if (it != fan_offset.end()) return it->second;
     const int v = region.triangles[tri][k];
     const Vec3 n = dir.per_piece ? dir.at_piece.at(p.piece[tri]) : dir.at_vertex[v];
-    return fan_offset[c] = new_vertex(pos(v) + d * n, top_sign * p.surface[v]);
+    return fan_offset[c] = new_vertex(pos(v) + pinch(c) + d * n, top_sign * p.surface[v]);
   };
   auto surface_fan_index = [&](int tri, int k) {
     if (!text_only) return surface_index(region.triangles[tri][k]);
@@ -205,7 +247,7 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
     auto it = fan_surface.find(c);
     if (it != fan_surface.end()) return it->second;
     const int v = region.triangles[tri][k];
-    return fan_surface[c] = new_vertex(pos(v), low_sign * p.surface[v]);
+    return fan_surface[c] = new_vertex(pos(v) + pinch(c), low_sign * p.surface[v]);
   };
   auto slot = [&](int tri, int v) {
     const auto& t = region.triangles[tri];

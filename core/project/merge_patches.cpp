@@ -16,10 +16,12 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
   std::unordered_map<int, size_t> owner;  // replaced base face -> patch index
   // The shading fields are optional (a patch made by hand may lack them); the merge keeps
   // them only when every input has them, so they stay aligned with vertices and faces.
-  bool normals = true, kinds = true;
+  bool normals = true, kinds = true, glyphs = true, flagged = false;
   for (const TextPatch* p : patches) {
     normals = normals && p->vertex_normals.size() == p->vertices.size();
     kinds = kinds && p->face_kind.size() == p->faces.size();
+    glyphs = glyphs && p->face_glyph.size() == p->faces.size();
+    flagged = flagged || !p->face_intersects.empty();
   }
   for (size_t i = 0; i < patches.size(); ++i) {
     const TextPatch& p = *patches[i];
@@ -49,6 +51,12 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
     if (normals)
       out.vertex_normals.insert(out.vertex_normals.end(), p.vertex_normals.begin(), p.vertex_normals.end());
     if (kinds) out.face_kind.insert(out.face_kind.end(), p.face_kind.begin(), p.face_kind.end());
+    if (glyphs) out.face_glyph.insert(out.face_glyph.end(), p.face_glyph.begin(), p.face_glyph.end());
+    if (flagged) {  // an unchecked or clean patch contributes zeros
+      const size_t at = out.face_intersects.size();
+      out.face_intersects.resize(at + p.faces.size(), 0);
+      std::copy(p.face_intersects.begin(), p.face_intersects.end(), out.face_intersects.begin() + at);
+    }
     out.replaced_faces.insert(out.replaced_faces.end(), p.replaced_faces.begin(),
                               p.replaced_faces.end());
     out.text_only = out.text_only && p.text_only;

@@ -4,12 +4,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
 #include "core/base/timing.h"
 #include "core/patch/apply_patch.h"
 #include "core/patch/build_text.h"
+#include "core/patch/check_patch.h"
 #include "core/font/shape_text.h"
 #include "core/layout/layout_text.h"
 #include "core/project/check_output.h"
@@ -52,6 +54,10 @@ void check_mapped(const MappedText& text, size_t index) {
       throw InputError(item_name(index) + ": glyph '" + g.text +
                        "' runs off the mesh boundary; move the curve away from the edge, "
                        "shorten the text or make it smaller");
+    if (g.trace_stopped)
+      throw InputError(item_name(index) + ": glyph '" + g.text +
+                       "' could not be mapped: a straightest geodesic stopped inside the mesh at "
+                       "a degenerate (zero-area) face; repair the mesh or move the curve");
     if (g.outline_failed)
       throw InputError(item_name(index) + ": the outline of glyph '" + g.text +
                        "' could not be laid on the surface; move the curve or make the "
@@ -143,6 +149,44 @@ ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
   return r;
 }
 
+// Every item valid on its own, and no two items' solids meet: the merged patch checked
+// exactly when there are several (report.valid_solid, report.invalid_reason).
+void check_items_apart(const PipelineMesh& pm, PipelineResult& result, const PipelineOptions& options) {
+  Report& report = result.report;
+  report.valid_solid = true;
+  for (size_t i = 0; i < report.items.size(); ++i)
+    if (!report.items[i].valid_solid) {
+      report.valid_solid = false;
+      if (report.invalid_reason.empty())
+        report.invalid_reason = item_name(i) + " (\"" + report.items[i].text + "\"): " +
+                                (report.items[i].invalid_reason.empty()
+                                     ? std::string("the solid was not checked")
+                                     : report.items[i].invalid_reason);
+    }
+  if (!report.valid_solid || result.items.size() < 2) return;
+  throw_if_cancelled(options.cancel);
+  const auto t0 = Clock::now();
+  std::vector<size_t> item_of_face;  // merged patch face -> item (merge_patches keeps the order)
+  for (size_t i = 0; i < result.items.size(); ++i)
+    item_of_face.insert(item_of_face.end(), result.items[i].patch.faces.size(), i);
+  std::set<std::pair<size_t, size_t>> meeting;
+  for (const PatchIntersection& x : find_patch_intersections(pm.mesh, result.patch, &pm.query)) {
+    if (x.other_is_base || x.other == x.patch_face) continue;  // each item's own check saw those
+    const size_t a = item_of_face[x.patch_face], b = item_of_face[x.other];
+    if (a == b) continue;
+    meeting.insert({std::min(a, b), std::max(a, b)});
+    result.patch.face_intersects.resize(result.patch.faces.size(), 0);
+    result.patch.face_intersects[x.patch_face] = result.patch.face_intersects[x.other] = 1;
+  }
+  report.times.text_generation_ms += ms_since(t0);
+  if (meeting.empty()) return;
+  report.valid_solid = false;
+  const auto [a, b] = *meeting.begin();
+  report.invalid_reason = item_name(a) + " and " + item_name(b) +
+                          " intersect each other (exact check): move one item or lower its offset";
+  report.warnings.push_back(report.invalid_reason);
+}
+
 PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, size_t index,
                             FontCache& fonts, const PipelineOptions& options,
                             ItemReport& report) {
@@ -191,6 +235,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   build_opt.offset = item.offset;
   build_opt.text_only = item.text_only;
   build_opt.normals = item.normal_mode;
+  build_opt.find_max_valid_offset = options.find_max_valid_offset;
   build_opt.query = &pm.query;
   build_opt.cancel = options.cancel;
   out.patch = build_text(pm.mesh, geom, out.text, build_opt, &out.build);
@@ -204,6 +249,11 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   report.volume_change = b.volume_change;
   report.text_area = b.text_area;
   report.self_intersections = b.self_intersections;
+  report.valid_solid = b.valid_solid;
+  report.max_valid_offset = b.max_valid_offset;
+  report.offset_field = b.offset_field;
+  report.collisions = b.collisions;
+  report.invalid_reason = b.invalid_reason;
   report.patch_seamless = b.seamless;
   report.patch_manifold = b.manifold;
   ReportCounts& c = report.counts;
@@ -281,6 +331,7 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   std::vector<const TextPatch*> patches;
   for (const PipelineItemResult& it : result.items) patches.push_back(&it.patch);
   result.patch = merge_patches(patches);  // throws InputError naming overlapping items
+  check_items_apart(pm, result, options);
 
   if (options.build_output) {
     checkpoint(options, PipelineStage::Output);

@@ -63,6 +63,9 @@ struct PipelineOptions {
   bool build_output = true;  // build the output mesh (the editor can draw base + patch instead)
   bool check_output = true;  // closed/manifold check of the output mesh (O(output), needs it built)
   double max_snap_fraction = 0.05;  // of the bbox diagonal: a farther curve point is an InputError
+  // When a built item intersects, search the largest valid offset of the same sign
+  // (BuildOptions::find_max_valid_offset; a few more builds of that item's offset).
+  bool find_max_valid_offset = true;
   // Names point `point` of item `item` in messages; default "items[0].curve[3]".
   std::function<std::string(size_t item, size_t point)> point_name;
   // Cooperative cancellation: once *cancel is true (set from any thread) the run throws
@@ -96,7 +99,10 @@ struct PipelineResult {
 
 // Runs every item. Items are built independently on the base and merged; two items whose
 // patches replace a common base face are refused (InputError naming both), as are a mix of
-// text_only and attached items. Bad input (curve off the surface, offset not finite or
+// text_only and attached items. Each item's solid is checked exactly (core/patch), and the
+// items against each other; an invalid result is returned, not thrown, with
+// report.valid_solid false and report.invalid_reason saying why (the CLI refuses to write it,
+// the editor shows it). Bad input (curve off the surface, offset not finite or
 // larger than the bbox diagonal, text off a boundary or over the curve's end, a
 // non-manifold region under the text, outlines that bound no consistent region) throws
 // InputError with a specific message; options.cancel stops it with Cancelled.

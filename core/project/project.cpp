@@ -100,7 +100,9 @@ constexpr std::pair<const char*, Mapping> kMappings[] = {{"static", Mapping::Sta
 constexpr std::pair<const char*, Align> kAligns[] = {
     {"start", Align::Start}, {"center", Align::Center}, {"end", Align::End}};
 constexpr std::pair<const char*, OffsetNormals> kNormalModes[] = {
-    {"vertex", OffsetNormals::Vertex}, {"average", OffsetNormals::GlyphAverage}};
+    {"vertex", OffsetNormals::Vertex},
+    {"average", OffsetNormals::GlyphAverage},
+    {"smooth", OffsetNormals::Smooth}};
 
 ProjectCurvePoint parse_curve_point(const json& obj, const std::string& where,
                                     const std::string& source) {
@@ -148,12 +150,16 @@ json vec3_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 }  // namespace
 
-const char* to_string(OffsetNormals m) { return m == OffsetNormals::Vertex ? "vertex" : "average"; }
+const char* to_string(OffsetNormals m) {
+  for (const auto& [name, mode] : kNormalModes)
+    if (mode == m) return name;
+  return "smooth";
+}
 
 OffsetNormals parse_offset_normals(const std::string& text) {
   for (const auto& [name, mode] : kNormalModes)
     if (text == name) return mode;
-  throw InputError("normal mode must be 'vertex' or 'average', got '" + text + "'");
+  throw InputError("normal mode must be 'smooth', 'vertex' or 'average', got '" + text + "'");
 }
 
 Project parse_project(const json& doc, const std::filesystem::path& base_dir,

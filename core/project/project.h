@@ -41,7 +41,7 @@ struct ProjectItem {
   Align align = Align::Start;                  // where the text sits on the curve
   int samples = 4;                              // samples per outline segment (>= 1)
   bool closed = false;                          // the curve is a closed loop
-  OffsetNormals normal_mode = OffsetNormals::Vertex;  // "vertex" | "average" (core/patch)
+  OffsetNormals normal_mode = OffsetNormals::Smooth;  // "smooth" | "vertex" | "average" (core/patch)
   std::vector<ProjectCurvePoint> curve;         // the clicked points, in order
   nlohmann::json extra = nlohmann::json::object();  // the object as read, unknown keys kept
 };
@@ -68,8 +68,8 @@ void save_project(const std::filesystem::path& path, const Project& project);
 // The JSON that save_project writes: extra keys first, then the known keys over them.
 nlohmann::json project_to_json(const Project& project, const std::filesystem::path& base_dir);
 
-const char* to_string(OffsetNormals m);  // "vertex" | "average"
-// "vertex" | "average"; InputError otherwise.
+const char* to_string(OffsetNormals m);  // "smooth" | "vertex" | "average"
+// "smooth" | "vertex" | "average"; InputError otherwise.
 OffsetNormals parse_offset_normals(const std::string& text);
 
 }  // namespace geotext

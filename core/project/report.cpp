@@ -91,6 +91,14 @@ json to_json(const Report& r) {
                         {"distance", p.distance},
                         {"resnapped", p.resnapped},
                         {"reason", p.reason}});
+    json collisions = json::array();
+    for (const GlyphCollision& c : it.collisions)
+      collisions.push_back({{"glyph", c.glyph},
+                            {"text", c.glyph >= 0 && c.glyph < static_cast<int>(it.glyphs.size())
+                                         ? it.glyphs[c.glyph].text
+                                         : std::string()},
+                            {"with", c.with},
+                            {"pairs", c.pairs}});
     items.push_back({{"text", it.text},
                      {"font", {{"family", it.font_family}, {"file", it.font_file}}},
                      {"size", it.size},
@@ -101,6 +109,12 @@ json to_json(const Report& r) {
                      {"text_area", it.text_area},
                      {"volume_change", it.volume_change},
                      {"self_intersections", it.self_intersections},
+                     {"self_intersection_pairs", it.self_intersections},
+                     {"valid_solid", it.valid_solid},
+                     {"max_valid_offset", it.max_valid_offset ? json(*it.max_valid_offset) : json(nullptr)},
+                     {"offset_field", it.offset_field},
+                     {"collisions", std::move(collisions)},
+                     {"invalid_reason", it.invalid_reason},
                      {"patch_seamless", it.patch_seamless},
                      {"patch_manifold", it.patch_manifold},
                      {"times_ms", to_json(it.times)},
@@ -131,6 +145,8 @@ json to_json(const Report& r) {
           {"counts", to_json(r.counts)},
           {"items", std::move(items)},
           {"output", std::move(output)},
+          {"valid_solid", r.valid_solid},
+          {"invalid_reason", r.invalid_reason},
           {"outputs", r.outputs},
           {"warnings", r.warnings}};
 }

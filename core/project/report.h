@@ -5,12 +5,14 @@
 // as JSON (`--report`, keys documented in docs/CLI.md "report JSON"); the editor shows it.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "core/base/types.h"
+#include "core/patch/build_text.h"
 
 namespace geotext {
 
@@ -77,7 +79,13 @@ struct ItemReport {
   double curve_length = 0.0;           // placement curve arc length, mesh units
   double text_area = 0.0;              // area of T_F on the base surface
   double volume_change = 0.0;          // output minus base volume (text-only: the solid's)
-  int self_intersections = -1;         // triangle pairs in and around the patch; -1 = unchecked
+  int self_intersections = -1;         // intersecting triangle pairs in and around the patch
+                                       // (exact check); -1 = unchecked
+  bool valid_solid = false;            // checked and no intersecting pair, seamless, manifold
+  std::optional<double> max_valid_offset;  // not valid: largest valid offset of the same sign
+  std::string offset_field;            // direction field used (BuildReport::offset_field)
+  std::vector<GlyphCollision> collisions;  // what intersects, per glyph
+  std::string invalid_reason;          // not valid: what collides where, what to change
   bool patch_seamless = false;         // core/patch's local check: every patch edge matched
   bool patch_manifold = false;         // core/patch's local check: one fan per patch vertex
   StageTimes times;
@@ -109,6 +117,9 @@ struct Report {
   ReportCounts counts;             // summed over the items, plus the output mesh
   std::vector<ItemReport> items;
   OutputCheck output;
+  // Every item checked and valid, and no two items intersect each other.
+  bool valid_solid = false;
+  std::string invalid_reason;         // why not, naming the item and glyphs ("" when valid)
   std::vector<std::string> outputs;   // files written (CLI)
   std::vector<std::string> warnings;  // every item's warnings, prefixed with the item, and more
 };

@@ -166,12 +166,19 @@ std::string summary_line(const PipelineResult& result, const OutputPaths& paths)
     line += std::string(r.output.closed ? ", closed" : ", open") +
             (r.output.manifold ? ", manifold" : ", NOT manifold") +
             (r.output.oriented ? "" : ", NOT consistently oriented");
+  line += r.valid_solid ? ", no self-intersection (exact check)" : ", SELF-INTERSECTING";
   std::snprintf(buf, sizeof buf, "; %.1f ms (load %.1f ms, export %.1f ms)", r.times.total_ms,
                 r.times.load_ms, r.times.export_ms);
   line += buf;
   if (!paths.mesh.empty()) line += "; wrote " + paths.mesh.string();
   if (!r.warnings.empty()) line += "; " + std::to_string(r.warnings.size()) + " warnings";
   return line;
+}
+
+void refuse_invalid_solid(const PipelineResult& result, bool allow) {
+  if (allow || result.report.valid_solid) return;
+  throw InputError(result.report.invalid_reason +
+                   "; nothing was written (--allow-intersections writes it anyway)");
 }
 
 }  // namespace geotext

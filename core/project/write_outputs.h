@@ -31,6 +31,10 @@ void check_output_paths(const OutputPaths& paths);
 void write_outputs(const OutputPaths& paths, const PipelineMesh& mesh, PipelineResult& result,
                    const Project* project);
 
+// Throws InputError with report.invalid_reason when the result is not a valid solid,
+// unless `allow` (the CLI's --allow-intersections): nothing invalid is written silently.
+void refuse_invalid_solid(const PipelineResult& result, bool allow);
+
 // One line for stdout: what was built and written, the output check, the total time.
 std::string summary_line(const PipelineResult& result, const OutputPaths& paths);
 

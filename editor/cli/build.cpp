@@ -12,6 +12,7 @@ namespace geotext::cli {
 namespace {
 
 const char* kHelp = R"(geotext build PROJECT.json [--out OUT] [--outlines OUT.json] [--report R.json]
+                     [--allow-intersections]
 
 Rebuilds every text item of a project file (docs/CLI.md, "project file") on its mesh and
 writes the result. The mesh path in the project is relative to the project file. Curve
@@ -22,9 +23,13 @@ edited) re-snap from their stored position; the report lists each point's distan
                         materials), .obj, .ply, .stl, .off
   --outlines OUT.json   the mapped outlines of every item (see docs/CLI.md)
   --report R.json       timings per stage, counts, shifts, warnings, output check
+  --allow-intersections write the result even when the exact check finds that it
+                        intersects itself, another item or the mesh (with a warning)
 
 Items are built independently on the untouched mesh and merged; two items whose text
 covers a common face are refused, and either every item is text-only or none is.
+A result that intersects is refused with a message naming the item, the glyph, what it
+meets and the largest valid offset, and no file is written.
 All outputs are written only when everything succeeded; on an error none is left.
 Exit code 0 on success, 1 on bad input with one message on stderr.)";
 
@@ -35,6 +40,7 @@ int run_build(Args& args) {
   out.mesh = args.value("--out").value_or("");
   out.outlines = args.value("--outlines").value_or("");
   out.report = args.value("--report").value_or("");
+  const bool allow_intersections = args.flag("--allow-intersections");
   args.finish();
 
   Project project = load_project(*project_path);
@@ -46,6 +52,7 @@ int run_build(Args& args) {
   FontCache fonts;
   PipelineResult result = run_pipeline(*mesh, project.items, fonts);
   result.report.times.load_ms = mesh->load_ms;
+  refuse_invalid_solid(result, allow_intersections);
   write_outputs(out, *mesh, result, nullptr);
   for (const std::string& w : result.report.warnings)
     std::fprintf(stderr, "warning: %s\n", w.c_str());

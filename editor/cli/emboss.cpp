@@ -35,8 +35,12 @@ bounding-box diagonal is an error.
   --align start|center|end  where on the curve the text sits (default start)
   --spacing K             extra letter spacing, em units (default 0)
   --samples N             samples per outline curve segment (default 4)
-  --normal-mode vertex|average  offset along per-vertex normals (keeps the surface's
-                          curvature; default) or one average normal per glyph (the paper)
+  --normal-mode smooth|vertex|average  the offset direction field: normals smoothed
+                          at the scale of the offset (default; never folds on noisy
+                          scans, falls back to a wider radius, then to average),
+                          per-vertex normals, or one average normal per glyph (the paper)
+  --allow-intersections   write the result even when the exact check finds that it
+                          intersects itself or the mesh (with a warning)
   --closed                the curve is a closed loop (3 or more points)
   --out OUT               the result: .glb/.gltf (base and text as separate primitives
                           and materials), .obj, .ply, .stl, .off
@@ -44,6 +48,9 @@ bounding-box diagonal is an error.
   --report R.json         timings per stage, counts, shifts, warnings, output check
   --save-project P.json   a project file that `geotext build` rebuilds
 
+Every result is checked exactly for self-intersections (the text against itself, other
+glyphs and the mesh near it); an invalid one is refused with a message naming the glyph,
+what it meets and the largest valid offset, and no file is written.
 All outputs are written only when everything succeeded; on an error none is left.
 Exit code 0 on success, 1 on bad input with one message on stderr.)";
 
@@ -71,6 +78,7 @@ int run_emboss(Args& args) {
   if (item.samples < 1) throw InputError("emboss: --samples must be at least 1");
   if (auto n = args.value("--normal-mode")) item.normal_mode = parse_offset_normals(*n);
   item.closed = args.flag("--closed");
+  const bool allow_intersections = args.flag("--allow-intersections");
   OutputPaths out;
   out.mesh = args.value("--out").value_or("");
   out.outlines = args.value("--outlines").value_or("");
@@ -93,6 +101,7 @@ int run_emboss(Args& args) {
   opt.point_name = [](size_t, size_t p) { return "--curve point " + std::to_string(p + 1); };
   PipelineResult result = run_pipeline(*mesh, {item}, fonts, opt);
   result.report.times.load_ms = mesh->load_ms;
+  refuse_invalid_solid(result, allow_intersections);
 
   Project project;
   project.mesh = std::filesystem::absolute(mesh_path);

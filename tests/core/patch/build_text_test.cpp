@@ -187,8 +187,15 @@ TEST(BuildText, LettersTouchingAtOneVertexStayManifold) {
     EXPECT_EQ(rep.faces_cut, 0);
     EXPECT_EQ(rep.enclosed_base_faces, 16);
     EXPECT_TRUE(rep.seamless && rep.manifold);
-    EXPECT_NEAR(rep.volume_change, 8 * d, 1e-9);
+    // The two copies of the shared corner step 2 % into their own square, so the solids do
+    // not touch there (an exact check would call that an intersection); the volume loses
+    // a sliver of the corner triangles.
+    EXPECT_TRUE(rep.valid_solid);
+    EXPECT_EQ(rep.self_intersections, 0);
+    EXPECT_NEAR(rep.volume_change, 8 * d, 0.01 * 8 * std::abs(d));
+    EXPECT_LT(std::abs(rep.volume_change), 8 * std::abs(d));
     expect_closed_manifold(apply_patch(box, patch));
+    EXPECT_TRUE(find_self_intersections(apply_patch(box, patch)).empty());
     BuildOptions solo = opt;
     solo.text_only = true;
     Mesh solid = patch_to_mesh(build_text(box, fx.geom, fx.all(), solo));
@@ -196,7 +203,8 @@ TEST(BuildText, LettersTouchingAtOneVertexStayManifold) {
     EXPECT_TRUE(info.closed);
     EXPECT_EQ(info.non_manifold_vertices, 0);
     EXPECT_EQ(info.components, 2);
-    EXPECT_NEAR(volume_of(solid), 8 * std::abs(d), 1e-9);
+    EXPECT_TRUE(find_self_intersections(solid).empty());
+    EXPECT_NEAR(volume_of(solid), 8 * std::abs(d), 0.01 * 8 * std::abs(d));
   }
 }
 

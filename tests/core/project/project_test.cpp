@@ -91,7 +91,7 @@ TEST(Project, DefaultsForOptionalFields) {
   EXPECT_FALSE(it.closed);
   EXPECT_EQ(it.align, Align::Start);
   EXPECT_EQ(it.samples, 4);
-  EXPECT_EQ(it.normal_mode, OffsetNormals::Vertex);
+  EXPECT_EQ(it.normal_mode, OffsetNormals::Smooth);
 }
 
 TEST(Project, RoundTripKeepsUnknownKeysAndValues) {
