@@ -56,6 +56,7 @@ std::string intersection_message(const std::vector<GlyphCollision>& collisions,
                                  const MappedText* text, double offset,
                                  std::optional<double> max_valid_offset) {
   const std::string verb = offset > 0 ? "emboss" : offset < 0 ? "engrave" : "imprint";
+  const std::string done = offset > 0 ? "embossed" : offset < 0 ? "engraved" : "imprinted";
   int total = 0;
   std::string where;
   int last = -2;
@@ -71,7 +72,7 @@ std::string intersection_message(const std::vector<GlyphCollision>& collisions,
     }
     where += c.with + " (" + std::to_string(c.pairs) + (c.pairs == 1 ? " pair)" : " pairs)");
   }
-  std::string msg = "the " + verb + "ed text is not a valid solid: " + where + " (" +
+  std::string msg = "the " + done + " text is not a valid solid: " + where + " (" +
                     std::to_string(total) + " intersecting triangle pairs, exact check)";
   if (max_valid_offset) {
     if (*max_valid_offset != 0)
