@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
 
 #include "core/base/errors.h"
 
@@ -28,8 +29,11 @@ double flatness(const MeshGeometry& geom, const std::vector<SurfacePoint>& c) {
   return poly - glm::length(position(geom, c.back()) - position(geom, c.front()));
 }
 
+// Adaptive samples; a glerp without a path sets `failure` and stops the subdivision there.
 void subdivide(const MeshGeometry& geom, const std::vector<SurfacePoint>& c, double t0, double t1,
-               int depth, double tol, const BezierOptions& opt, std::vector<Sample>& out) {
+               int depth, double tol, const BezierOptions& opt, std::vector<Sample>& out,
+               std::string& failure) {
+  if (!failure.empty()) return;
   if (depth >= opt.max_depth || flatness(geom, c) <= tol) {
     out.push_back({t1, c.back()});
     return;
@@ -39,59 +43,90 @@ void subdivide(const MeshGeometry& geom, const std::vector<SurfacePoint>& c, dou
   while (rows.back().size() > 1) {
     const auto& r = rows.back();
     std::vector<SurfacePoint> next;
-    for (size_t i = 0; i + 1 < r.size(); ++i) next.push_back(glerp(geom, r[i], r[i + 1], 0.5, opt.path));
+    for (size_t i = 0; i + 1 < r.size(); ++i) {
+      GlerpResult g = glerp(geom, r[i], r[i + 1], 0.5, opt.path);
+      if (g.path_failed) {
+        failure = std::move(g.failure);
+        return;
+      }
+      next.push_back(g.point);
+    }
     rows.push_back(std::move(next));
   }
   std::vector<SurfacePoint> left, right;
   for (const auto& r : rows) left.push_back(r.front());
   for (auto it = rows.rbegin(); it != rows.rend(); ++it) right.push_back(it->back());
   const double tm = 0.5 * (t0 + t1);
-  subdivide(geom, left, t0, tm, depth + 1, tol, opt, out);
-  subdivide(geom, right, tm, t1, depth + 1, tol, opt, out);
+  subdivide(geom, left, t0, tm, depth + 1, tol, opt, out, failure);
+  subdivide(geom, right, tm, t1, depth + 1, tol, opt, out, failure);
 }
 
 }  // namespace
 
-SurfacePoint eval_geodesic_bezier(const MeshGeometry& geom, std::span<const SurfacePoint> control,
-                                  double t, const PathOptions& options) {
+GlerpResult eval_geodesic_bezier(const MeshGeometry& geom, std::span<const SurfacePoint> control,
+                                 double t, const PathOptions& options) {
   check_control(control);
-  if (!(t > 0.0)) return control.front();
-  if (t >= 1.0) return control.back();
+  GlerpResult r;
+  r.point = control.front();
+  if (!(t > 0.0)) return r;
+  if (t >= 1.0) {
+    r.point = control.back();
+    return r;
+  }
   std::vector<SurfacePoint> pts(control.begin(), control.end());
   while (pts.size() > 1) {
-    for (size_t i = 0; i + 1 < pts.size(); ++i) pts[i] = glerp(geom, pts[i], pts[i + 1], t, options);
+    for (size_t i = 0; i + 1 < pts.size(); ++i) {
+      GlerpResult g = glerp(geom, pts[i], pts[i + 1], t, options);
+      if (g.path_failed) {
+        g.point = control.front();
+        return g;
+      }
+      pts[i] = g.point;
+    }
     pts.pop_back();
   }
-  return pts.front();
+  r.point = pts.front();
+  return r;
 }
 
 BezierResult geodesic_bezier(const MeshGeometry& geom, std::span<const SurfacePoint> control,
                              const BezierOptions& opt) {
   check_control(control);
   std::vector<Sample> samples{{0.0, control.front()}};
+  std::string failure;  // a de Casteljau glerp without a path: the samples after it are unknown
   if (control.size() == 2) {
     samples.push_back({1.0, control.back()});
   } else if (opt.sampling == BezierSampling::Uniform) {
     if (opt.samples < 1) throw InputError("geodesic Bézier needs at least 1 sample interval");
     for (int k = 1; k <= opt.samples; ++k) {
       const double t = static_cast<double>(k) / opt.samples;
-      samples.push_back({t, eval_geodesic_bezier(geom, control, t, opt.path)});
+      GlerpResult g = eval_geodesic_bezier(geom, control, t, opt.path);
+      if (g.path_failed) {
+        failure = std::move(g.failure);
+        break;
+      }
+      samples.push_back({t, g.point});
     }
   } else {
     std::vector<SurfacePoint> c(control.begin(), control.end());
     double poly = 0.0;
     for (size_t i = 1; i < c.size(); ++i) poly += glm::length(position(geom, c[i]) - position(geom, c[i - 1]));
     const double tol = std::max(opt.edge_tolerance * geom.mean_edge_length, opt.size_tolerance * poly);
-    subdivide(geom, c, 0.0, 1.0, 0, tol, opt, samples);
+    subdivide(geom, c, 0.0, 1.0, 0, tol, opt, samples, failure);
   }
   BezierResult r;
   r.path.points.push_back(samples.front().p);
   r.sample_indices.push_back(0);
   r.sample_params.push_back(0.0);
+  if (!failure.empty()) {
+    r.ok = false;
+    r.failure = std::move(failure);
+  }
   for (size_t i = 1; i < samples.size(); ++i) {
     const PathResult p = shortest_path(geom, r.path.points.back(), samples[i].p, opt.path);
     if (!p.ok) {
       r.ok = false;
+      r.failure = p.failure;
       break;
     }
     if (p.path.points.size() >= 2) {

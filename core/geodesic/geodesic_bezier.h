@@ -5,6 +5,7 @@
 #pragma once
 
 #include <span>
+#include <string>
 
 #include "core/geodesic/shortest_path.h"
 
@@ -28,13 +29,15 @@ struct BezierResult {
   SurfacePath path;                  // consecutive points share a face (crossings inserted)
   std::vector<int> sample_indices;   // index in path.points of each curve sample (first = 0)
   std::vector<double> sample_params; // curve parameter t of each sample, increasing 0..1
-  bool ok = true;                    // false if some shortest path failed (path then partial)
+  bool ok = true;                    // false if some glerp or joining path failed (path then partial)
+  std::string failure;               // shortest_path's reason, when !ok
 };
 
 // Evaluates the geodesic Bézier with 2, 3 or 4 control points at parameter t in [0, 1].
-SurfacePoint eval_geodesic_bezier(const MeshGeometry& geom,
-                                  std::span<const SurfacePoint> control, double t,
-                                  const PathOptions& options = {});
+// A glerp of the pyramid without a path gives path_failed (point then control.front()).
+GlerpResult eval_geodesic_bezier(const MeshGeometry& geom,
+                                 std::span<const SurfacePoint> control, double t,
+                                 const PathOptions& options = {});
 
 // Samples the curve and joins consecutive samples by shortest paths. Throws InputError when
 // control has not 2, 3 or 4 points.

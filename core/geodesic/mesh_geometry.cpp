@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/base/conventions.h"
 #include "core/base/errors.h"
@@ -19,6 +20,31 @@ double angle_between(Vec3 u, Vec3 v) {
 double face_tolerance(const MeshGeometry& geom, int f) {
   const auto& l = geom.edge_length[f];
   return kSnapRelativeTolerance * std::max({l[0], l[1], l[2]});
+}
+
+// The edge of `face` nearest to layout point q, and the fraction along it of q's
+// projection (clamped). Edges of zero length are skipped unless all are: barycentrics of a
+// degenerate face are not unique, this picks the ones that say where q is.
+struct EdgeHit {
+  int slot = 0;
+  double s = 0.0;
+};
+EdgeHit nearest_edge(const MeshGeometry& geom, int face, Vec2 q) {
+  const auto& l = geom.layout[face];
+  EdgeHit best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 a = l[i], e = l[(i + 1) % 3] - a;
+    const double ee = glm::dot(e, e);
+    if (!(ee > 0.0)) continue;
+    const double s = std::clamp(glm::dot(q - a, e) / ee, 0.0, 1.0);
+    const double d = glm::length(a + s * e - q);
+    if (d < best_d) {
+      best_d = d;
+      best = {i, s};
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -40,6 +66,7 @@ MeshGeometry make_mesh_geometry(const Mesh& mesh) {
   g.edge_length.resize(nf);
   g.corner_angle.resize(nf);
   g.face_area.resize(nf);
+  g.face_degenerate.assign(nf, 0);
   g.neighbor.resize(nf);
   g.neighbor_slot.resize(nf);
   g.angle_sum.assign(nv, 0.0);
@@ -58,23 +85,40 @@ MeshGeometry make_mesh_geometry(const Mesh& mesh) {
     const Vec3 cr = glm::cross(u, w);
     const double cl = glm::length(cr);
     const double ul = glm::length(u);
+    for (int i = 0; i < 3; ++i)
+      g.edge_length[f][i] = glm::length(g.positions[c[(i + 1) % 3]] - g.positions[c[i]]);
+    const double longest = std::max({g.edge_length[f][0], g.edge_length[f][1], g.edge_length[f][2]});
+    // Thinner than the snap tolerance over its longest edge: every point of the face lies on
+    // one of its edges at the resolution classify() works to.
+    const bool degenerate = cl <= kSnapRelativeTolerance * longest * longest;
+    g.face_degenerate[f] = degenerate;
     FaceFrame fr;
-    fr.e1 = ul > 0.0 ? u / ul : Vec3(1, 0, 0);
-    fr.n = cl > 0.0 ? cr / cl : Vec3(0, 0, 1);
-    if (cl <= 0.0 && std::abs(glm::dot(fr.e1, fr.n)) > 0.9) fr.n = Vec3(0, 1, 0);
-    fr.n = glm::normalize(fr.n - glm::dot(fr.n, fr.e1) * fr.e1);
-    fr.e2 = glm::cross(fr.n, fr.e1);
+    if (!degenerate) {
+      fr.e1 = u / ul;
+      fr.n = glm::normalize(cr / cl - glm::dot(cr / cl, fr.e1) * fr.e1);
+      fr.e2 = glm::cross(fr.n, fr.e1);
+      g.layout[f] = {Vec2(0.0), Vec2(ul, 0.0), Vec2(glm::dot(w, fr.e1), glm::dot(w, fr.e2))};
+    } else {
+      // A segment (or a point): e1 along its line, oriented so corner 1 lies on +x; the
+      // layout is that segment on the x axis. n is taken from the corners' vertex normals
+      // below, as the face has none of its own.
+      int s = 0;
+      for (int i = 1; i < 3; ++i)
+        if (g.edge_length[f][i] > g.edge_length[f][s]) s = i;
+      const Vec3 line = g.positions[c[(s + 1) % 3]] - g.positions[c[s]];
+      fr.e1 = longest > 0.0 ? line / longest : Vec3(1, 0, 0);
+      if (glm::dot(u, fr.e1) < 0.0 || (ul == 0.0 && glm::dot(w, fr.e1) < 0.0)) fr.e1 = -fr.e1;
+      g.layout[f] = {Vec2(0.0), Vec2(glm::dot(u, fr.e1), 0.0), Vec2(glm::dot(w, fr.e1), 0.0)};
+    }
     g.frames[f] = fr;
-    g.layout[f] = {Vec2(0.0), Vec2(ul, 0.0), Vec2(glm::dot(w, fr.e1), glm::dot(w, fr.e2))};
     g.face_area[f] = 0.5 * cl;
     for (int i = 0; i < 3; ++i) {
       const Vec3 a = g.positions[c[i]], b = g.positions[c[(i + 1) % 3]],
                  d = g.positions[c[(i + 2) % 3]];
-      g.edge_length[f][i] = glm::length(b - a);
       const double ang = angle_between(b - a, d - a);
       g.corner_angle[f][i] = ang;
       g.angle_sum[c[i]] += ang;
-      g.vertex_normals[c[i]] += ang * fr.n;
+      if (!degenerate) g.vertex_normals[c[i]] += ang * fr.n;
       if (g.vertex_face[c[i]] < 0) g.vertex_face[c[i]] = f;
       g.max_edge_length = std::max(g.max_edge_length, g.edge_length[f][i]);
     }
@@ -120,6 +164,28 @@ MeshGeometry make_mesh_geometry(const Mesh& mesh) {
       f = prev;
     }
     g.vertex_face[v] = f;
+  }
+  // Degenerate faces: the normal of the surface around them (their corners' normals, which
+  // they do not contribute to), made perpendicular to their line.
+  for (int f = 0; f < nf; ++f) {
+    if (!g.face_degenerate[f]) continue;
+    FaceFrame& fr = g.frames[f];
+    Vec3 n(0.0);
+    for (int i = 0; i < 3; ++i) n += g.vertex_normals[g.corners[f][i]];
+    const auto& len = g.edge_length[f];
+    if (!(std::max({len[0], len[1], len[2]}) > 0.0) && glm::length(n) > 1e-6) {
+      // A point: no line to keep, so e1 is made to fit the normal instead.
+      n = glm::normalize(n);
+      const Vec3 axis = std::abs(n.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+      fr.e1 = glm::normalize(glm::cross(axis, n));
+    }
+    n -= glm::dot(n, fr.e1) * fr.e1;
+    if (!(glm::length(n) > 1e-6)) {  // no usable neighbour normal: any unit vector across e1
+      const Vec3 axis = std::abs(fr.e1.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+      n = glm::cross(fr.e1, axis);
+    }
+    fr.n = glm::normalize(n);
+    fr.e2 = glm::cross(fr.n, fr.e1);
   }
   g.mean_edge_length = edge_count > 0 ? edge_sum / static_cast<double>(edge_count) : 0.0;
   return g;
@@ -184,8 +250,14 @@ Vec2 to_face(const MeshGeometry& geom, int face, Vec3 dir) {
 
 Vec3 bary_from_layout(const MeshGeometry& geom, int face, Vec2 q) {
   const auto& l = geom.layout[face];
+  if (geom.face_degenerate[face]) {
+    const EdgeHit e = nearest_edge(geom, face, q);
+    Vec3 b(0.0);
+    b[e.slot] = 1.0 - e.s;
+    b[(e.slot + 1) % 3] = e.s;
+    return b;
+  }
   const double area2 = cross2(l[1] - l[0], l[2] - l[0]);
-  if (!(std::abs(area2) > 0.0)) return {1.0, 0.0, 0.0};
   const double b1 = cross2(q - l[0], l[2] - l[0]) / area2;
   const double b2 = cross2(l[1] - l[0], q - l[0]) / area2;
   return {1.0 - b1 - b2, b1, b2};
@@ -234,6 +306,12 @@ SurfacePoint classify(const MeshGeometry& geom, SurfacePoint p) {
   const Vec2 q = b[0] * l[0] + b[1] * l[1] + b[2] * l[2];
   for (int i = 0; i < 3; ++i)
     if (glm::length(q - l[i]) <= tol) return vertex_point(geom, p.face, i);
+  if (geom.face_degenerate[p.face]) {
+    // No interior: the point is on the edge that holds its position (the heights below
+    // are all zero and would pick any edge, even one of zero length).
+    const EdgeHit e = nearest_edge(geom, p.face, q);
+    return edge_point(geom, p.face, e.slot, e.s);
+  }
   // Distance to the edge opposite corner k is b_k times the height over that edge.
   const double area2 = 2.0 * geom.face_area[p.face];
   int best = -1;
@@ -248,8 +326,12 @@ SurfacePoint classify(const MeshGeometry& geom, SurfacePoint p) {
     }
   }
   if (best >= 0) {
-    const double wa = b[best], wb = b[(best + 1) % 3];
-    const double s = wa + wb > 0.0 ? wb / (wa + wb) : 0.0;
+    // The foot of the perpendicular: dropping the third barycentric instead would slide the
+    // point along the edge by that weight times its corner's offset, which on a needle is
+    // far more than the distance snapped.
+    const Vec2 E = l[(best + 1) % 3] - l[best];
+    const double ee = glm::dot(E, E);
+    const double s = ee > 0.0 ? std::clamp(glm::dot(q - l[best], E) / ee, 0.0, 1.0) : 0.0;
     return edge_point(geom, p.face, best, s);
   }
   p.bary = b;

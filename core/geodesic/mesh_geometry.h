@@ -4,6 +4,8 @@
 // matching orthonormal 3D frame (e1 along corner0->corner1, e2 = n x e1, n the unit normal).
 // Angles come from atan2 (robust on slivers); angle sums Theta_v drive the vertex rule of
 // Polthier & Schmies, "Straightest geodesics on polyhedral surfaces" (1998).
+// A degenerate face (zero area at the snap tolerance: collinear or coincident corners) has
+// a segment on the x axis as its layout, zero area, and the normal of the surface around it.
 #pragma once
 
 #include <array>
@@ -20,7 +22,7 @@ namespace geotext {
 struct FaceFrame {
   Vec3 e1;  // unit, along corner 0 -> corner 1
   Vec3 e2;  // unit, n x e1
-  Vec3 n;   // unit face normal (right-hand rule over the corner order); (0,0,1) if degenerate
+  Vec3 n;   // unit face normal (right-hand rule over the corner order); degenerate: from its corners
 };
 
 struct MeshGeometry {
@@ -33,12 +35,13 @@ struct MeshGeometry {
   std::vector<std::array<double, 3>> edge_length; // per face, slot i: corner i -> corner i+1
   std::vector<std::array<double, 3>> corner_angle;  // per face, at corner i (radians)
   std::vector<double> face_area;                  // per face
+  std::vector<std::uint8_t> face_degenerate;      // per face: 1 if of zero area at the snap tolerance
   std::vector<double> angle_sum;                  // per vertex: Theta_v, sum of corner angles
   std::vector<std::uint8_t> vertex_on_boundary;   // per vertex: 1 if on a boundary edge
   std::vector<std::array<int, 3>> neighbor;       // per face, slot i: face across it, -1 = boundary
   std::vector<std::array<std::int8_t, 3>> neighbor_slot;  // per face, slot i: that edge's slot in the neighbour
   std::vector<int> vertex_face;                   // per vertex: one incident face (-1 if isolated)
-  std::vector<Vec3> vertex_normals;               // per vertex, angle-weighted, unit
+  std::vector<Vec3> vertex_normals;               // per vertex, angle-weighted over non-degenerate faces, unit
   double mean_edge_length = 0.0;
   double max_edge_length = 0.0;
   BBox bbox;
@@ -56,11 +59,13 @@ Vec2 layout_position(const MeshGeometry& geom, const SurfacePoint& p);
 // the face plane (drops the normal component); neither normalises.
 Vec3 to_world(const MeshGeometry& geom, int face, Vec2 dir);
 Vec2 to_face(const MeshGeometry& geom, int face, Vec3 dir);
-// Barycentrics in `face` of a 2D layout point, and back.
+// Barycentrics in `face` of a 2D layout point. On a degenerate face, those of the point
+// of its nearest edge closest to q (two nonzero weights), as it has no interior.
 Vec3 bary_from_layout(const MeshGeometry& geom, int face, Vec2 q);
 
 // Classifies p: snaps to a corner or an edge when within kSnapRelativeTolerance times the
-// face's longest edge, clamps tiny negative barycentrics, renormalises. Edge points are made
+// face's longest edge, clamps tiny negative barycentrics, renormalises. A point of a
+// degenerate face always ends on a corner or on the edge that holds its position. Edge points are made
 // canonical: their two nonzero barycentrics are (1 - t, t) with t measured from the edge's
 // lower vertex id, so either face of the edge yields the identical point.
 SurfacePoint classify(const MeshGeometry& geom, SurfacePoint p);

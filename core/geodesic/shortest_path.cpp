@@ -6,6 +6,7 @@
 #include <queue>
 #include <tuple>
 
+#include "core/base/conventions.h"
 #include "core/base/errors.h"
 #include "core/geodesic/trace_geodesic.h"
 #include "core/geodesic/unfold_strip.h"
@@ -14,6 +15,11 @@ namespace geotext {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+double face_tolerance(const MeshGeometry& geom, int f) {
+  const auto& l = geom.edge_length[f];
+  return kSnapRelativeTolerance * std::max({l[0], l[1], l[2]});
+}
 
 // Faces that contain p: its face, the face across its edge, or the fan around its vertex.
 void incident_faces(const MeshGeometry& geom, const SurfacePoint& p, std::vector<int>& out) {
@@ -84,9 +90,13 @@ bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePo
       break;
     }
     const Vec3 pf = s.point[f];
+    const double tol = face_tolerance(geom, f);
     for (int i = 0; i < 3; ++i) {
       const int g = geom.neighbor[f][i];
-      if (g < 0) continue;
+      // A zero-length edge (coincident vertices) is a portal of no width: the strip could
+      // not be unfolded across it. The zero-area faces beside it are reached through their
+      // other edges.
+      if (g < 0 || geom.edge_length[f][i] <= tol) continue;
       if (!s.seen(g)) {
         s.touch(g);
         s.cost[g] = std::numeric_limits<double>::infinity();
@@ -195,8 +205,11 @@ bool plan_reroute(const MeshGeometry& geom, const std::vector<int>& strip, const
   int f = from;
   for (int guard = 0; guard < 1024; ++guard) {
     const int cf = corner_of(geom, f, v);
-    const int g = strip_ccw ? geom.neighbor[f][cf] : geom.neighbor[f][(cf + 2) % 3];
-    if (g < 0) return false;
+    const int slot = strip_ccw ? cf : (cf + 2) % 3;
+    const int g = geom.neighbor[f][slot];
+    // A zero-length edge on the far side: v has a coincident twin there, its angle sum is
+    // not the angle around the point, and the strip cannot be unfolded across that edge.
+    if (g < 0 || geom.edge_length[f][slot] <= face_tolerance(geom, f)) return false;
     if (g == to) {
       out.first = pi;
       out.last = pj + 1;
@@ -366,7 +379,9 @@ SurfacePoint point_along(const MeshGeometry& geom, const SurfacePath& path, doub
     const double seg = glm::length(position(geom, q) - position(geom, p));
     if (acc + seg >= target && seg > 0.0) {
       const double u = std::clamp((target - acc) / seg, 0.0, 1.0);
-      const int f = common_face(geom, p, q).value_or(p.face);
+      const auto common = common_face(geom, p, q);
+      GEOTEXT_ASSERT(common.has_value(), "point_along: consecutive path points share no face");
+      const int f = *common;
       SurfacePoint x;
       x.face = f;
       x.bary = (1.0 - u) * point_in_face(geom, f, p).bary + u * point_in_face(geom, f, q).bary;
@@ -377,14 +392,23 @@ SurfacePoint point_along(const MeshGeometry& geom, const SurfacePath& path, doub
   return path.points.back();
 }
 
-SurfacePoint glerp(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b, double t,
-                   const PathOptions& options) {
-  if (!(t > 0.0)) return a;
-  if (t >= 1.0) return b;
+GlerpResult glerp(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b, double t,
+                  const PathOptions& options) {
+  GlerpResult r;
+  r.point = a;
+  if (!(t > 0.0)) return r;
+  if (t >= 1.0) {
+    r.point = b;
+    return r;
+  }
   const PathResult p = shortest_path(geom, a, b, options);
-  if (!p.ok) return t < 0.5 ? a : b;
-  if (p.path.points.size() == 1) return a;
-  return point_along(geom, p.path, t);
+  if (!p.ok) {
+    r.path_failed = true;
+    r.failure = p.failure;
+    return r;
+  }
+  if (p.path.points.size() > 1) r.point = point_along(geom, p.path, t);
+  return r;
 }
 
 LogMap log_map(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
@@ -392,16 +416,37 @@ LogMap log_map(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoi
   LogMap lm;
   lm.start = a;
   const PathResult p = shortest_path(geom, a, b, options);
-  if (!p.ok) return lm;
+  if (!p.ok) {
+    lm.failure = p.failure;
+    return lm;
+  }
   lm.ok = true;
   if (p.path.points.size() < 2 || p.length == 0.0) return lm;
-  const SurfacePoint& s = p.path.points[0];
-  const int f = s.face;
-  const Vec2 d = layout_position(geom, point_in_face(geom, f, p.path.points[1])) -
-                 layout_position(geom, s);
-  lm.start = s;
+  const auto& pts = p.path.points;
+  // The direction is that of the first segment longer than the snap tolerance: segments
+  // before it cross zero-area faces (or join coincident vertices), and their direction is
+  // rounding noise. If none is, the longest one.
+  auto segment = [&](size_t i) {
+    return layout_position(geom, point_in_face(geom, pts[i].face, pts[i + 1])) -
+           layout_position(geom, pts[i]);
+  };
+  size_t k = 0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double len = glm::length(segment(i));
+    if (len > face_tolerance(geom, pts[i].face)) {
+      k = i;
+      break;
+    }
+    if (len > glm::length(segment(k))) k = i;
+  }
+  const Vec2 d = segment(k);
+  GEOTEXT_ASSERT(glm::length(d) > 0.0, "log_map: a path of nonzero length has only zero-length segments");
+  lm.start = pts[k];
   lm.start_direction = glm::normalize(d);
-  lm.direction = glm::normalize(direction_in_face(geom, s, f, lm.start_direction, a.face));
+  // Carried back over the zero-length segments: each point lies in the previous one's face.
+  Vec2 dir = lm.start_direction;
+  for (size_t j = k; j > 0; --j) dir = direction_in_face(geom, pts[j], pts[j].face, dir, pts[j - 1].face);
+  lm.direction = glm::normalize(direction_in_face(geom, pts[0], pts[0].face, dir, a.face));
   lm.length = p.length;
   return lm;
 }

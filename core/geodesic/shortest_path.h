@@ -3,7 +3,9 @@
 // double and shortened by the funnel algorithm (Lee & Preparata 1984); then every bend vertex
 // whose other side is shorter (angle < pi there) is rerouted around that side, as in the
 // flip-out straightening of Sharp & Crane, "You can find geodesic paths in triangle meshes
-// by just flipping edges" (2020), accepting a reroute only if it shortens the path.
+// by just flipping edges" (2020), accepting a reroute only if it shortens the path. Strips
+// never cross an edge of zero length (coincident vertices), whose far side has no defined
+// unfolding; zero-area faces are crossed through their other edges.
 // Cost grows with the path's length, never with the mesh size.
 #pragma once
 
@@ -41,19 +43,27 @@ double path_length(const MeshGeometry& geom, const SurfacePath& path);
 std::vector<Vec3> path_positions(const MeshGeometry& geom, const SurfacePath& path);
 
 // Geodesic linear interpolation: the point at fraction t along the shortest geodesic from a
-// to b. t = 0 returns a, t = 1 returns b, a == b returns a, exactly. If no path is found,
-// returns a for t < 0.5 and b otherwise (the caller can check shortest_path for failure).
-SurfacePoint glerp(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
-                   double t, const PathOptions& options = {});
+// to b. t = 0 returns a, t = 1 returns b, a == b returns a, exactly. When no path is found
+// the result says so (path_failed) instead of guessing a point.
+struct GlerpResult {
+  SurfacePoint point;        // at fraction t; a when path_failed (not an interpolation then)
+  bool path_failed = false;  // no shortest path from a to b was found
+  std::string failure;       // shortest_path's reason, when path_failed
+};
+GlerpResult glerp(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
+                  double t, const PathOptions& options = {});
 
 // Discrete log map: initial direction and length of the shortest geodesic a -> b, so that
-// trace_geodesic(geom, a, direction, length) reaches b on developable meshes.
+// trace_geodesic(geom, a, direction, length) reaches b on developable meshes. The direction
+// is that of the path's first segment longer than the snap tolerance, carried back to a
+// over any shorter ones (zero-area faces, coincident vertices).
 struct LogMap {
   Vec2 direction{1.0, 0.0};  // unit, in a.face's frame (a vertex: see trace_geodesic's convention)
   double length = 0.0;       // geodesic distance; 0 when a == b
-  SurfacePoint start;        // a expressed in the face the geodesic leaves through
+  SurfacePoint start;        // where that first segment starts (a, or a point at a's position), in its face
   Vec2 start_direction{1.0, 0.0};  // unit, the same direction in start.face's frame
   bool ok = false;           // false when no path was found (direction then arbitrary)
+  std::string failure;       // shortest_path's reason, when !ok
 };
 LogMap log_map(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
                const PathOptions& options = {});

@@ -2,6 +2,10 @@
 // geodesics on polyhedral surfaces" (1998). Straight within a face, unfolded across edges;
 // through a vertex the path leaves with exactly half of the vertex angle sum Theta_v on each
 // side, measured around the vertex from the incoming direction. Stops at a mesh boundary.
+// Zero-area faces are crossed at once through their edges; coincident vertices (joined by a
+// zero-length edge) are turned around as the one point they are, with their summed angle.
+// Where neither works (a direction along a zero-area face, a face whose corners all coincide)
+// the trace stops and says so (hit_degenerate_face).
 #pragma once
 
 #include "core/geodesic/mesh_geometry.h"
@@ -21,6 +25,7 @@ struct TraceResult {
   double remaining_length = 0.0;  // length - length_traced (> 0 when stopped early)
   bool hit_boundary = false;      // stopped on a boundary edge or boundary vertex
   bool hit_step_limit = false;    // stopped because max_steps was reached
+  bool hit_degenerate_face = false;  // stopped inside: no way on through zero-area faces (see the header)
   int steps = 0;                  // crossings performed
 };
 

@@ -1,5 +1,6 @@
 #include "core/geodesic/unfold_strip.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/base/errors.h"
@@ -42,12 +43,15 @@ FunnelResult funnel_strip(const MeshGeometry& geom, const std::vector<int>& stri
     // g's corner ke is f's corner e+1 (left), ke+1 is f's corner e (right).
     const auto& lg = geom.layout[g];
     const Vec2 la = lg[ke], lb = lg[(ke + 1) % 3], lc = lg[(ke + 2) % 3];
+    // A portal of zero length (coincident vertices) leaves the next face's rotation
+    // undefined; shortest_path never puts one in a strip.
     const double ll = glm::length(lb - la);
-    const Vec2 u = ll > 0.0 ? (lb - la) / ll : Vec2(1, 0);
-    const double cx = glm::dot(lc - la, u), cy = cross2(u, lc - la);
     const Vec2 A = p.left, B = p.right;
     const double bl = glm::length(B - A);
-    const Vec2 U = bl > 0.0 ? (B - A) / bl : Vec2(1, 0);
+    GEOTEXT_ASSERT(ll > 0.0 && bl > 0.0, "funnel_strip: the strip crosses an edge of zero length");
+    const Vec2 u = (lb - la) / ll;
+    const double cx = glm::dot(lc - la, u), cy = cross2(u, lc - la);
+    const Vec2 U = (B - A) / bl;
     std::array<Vec2, 3> next;
     next[ke] = A;
     next[(ke + 1) % 3] = B;
@@ -139,8 +143,14 @@ SurfacePath funnel_path(const MeshGeometry& geom, const std::vector<int>& strip,
       x = vertex_point(geom, p.face, corner_of(geom, p.face, hit_vertex));
     } else {
       const Vec2 P = node_pos(seg), D = node_pos(seg + 1) - P;
-      const double den = cross2(p.left - p.right, D);
-      double s = std::abs(den) > 0.0 ? cross2(P - p.right, D) / den : 0.5;
+      const Vec2 W = p.left - p.right;
+      const double den = cross2(W, D);
+      // Parallel (the segment runs along the portal's line, as across a zero-area face, or
+      // has zero length): the portal point nearest to the segment's start, which the
+      // segment passes through.
+      const double s = std::abs(den) > 1e-12 * glm::length(W) * glm::length(D)
+                           ? cross2(P - p.right, D) / den
+                           : std::clamp(glm::dot(P - p.right, W) / glm::dot(W, W), 0.0, 1.0);
       x = edge_point(geom, p.face, p.slot, s);
     }
     const int g = geom.neighbor[p.face][p.slot];

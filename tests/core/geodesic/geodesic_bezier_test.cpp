@@ -60,8 +60,9 @@ TEST(GeodesicBezier, StaysOnACurvedSurfaceAndRejectsBadInput) {
     EXPECT_LT(glm::length(position(g, r.path.points.back()) - position(g, c[2])), 1e-15);
     for (size_t i = 1; i < r.sample_params.size(); ++i) EXPECT_GT(r.sample_params[i], r.sample_params[i - 1]);
   }
-  const SurfacePoint mid = eval_geodesic_bezier(g, c, 0.5);
-  EXPECT_NEAR(glm::length(position(g, mid)), 1.0, 0.01);
+  const GlerpResult mid = eval_geodesic_bezier(g, c, 0.5);
+  EXPECT_FALSE(mid.path_failed);
+  EXPECT_NEAR(glm::length(position(g, mid.point)), 1.0, 0.01);
   std::vector<SurfacePoint> one = {c[0]};
   EXPECT_THROW(geodesic_bezier(g, one), InputError);
 }

@@ -13,10 +13,12 @@ TEST(Glerp, IsLinearOnAPlaneAndExactAtTheEnds) {
   for (int i = 0; i < 50; ++i) {
     const SurfacePoint a = test::random_point(g, rng), b = test::random_point(g, rng);
     for (double t : {0.1, 0.25, 0.5, 0.9}) {
-      const Vec3 x = position(g, glerp(g, a, b, t));
-      EXPECT_LT(glm::length(x - ((1 - t) * position(g, a) + t * position(g, b))), 1e-9);
+      const GlerpResult x = glerp(g, a, b, t);
+      EXPECT_FALSE(x.path_failed);
+      EXPECT_LT(glm::length(position(g, x.point) - ((1 - t) * position(g, a) + t * position(g, b))), 1e-9);
     }
-    const SurfacePoint a0 = glerp(g, a, b, 0.0), b1 = glerp(g, a, b, 1.0), aa = glerp(g, a, a, 0.3);
+    const SurfacePoint a0 = glerp(g, a, b, 0.0).point, b1 = glerp(g, a, b, 1.0).point,
+                       aa = glerp(g, a, a, 0.3).point;
     EXPECT_EQ(a0.face, a.face);
     EXPECT_EQ(a0.bary, a.bary);
     EXPECT_EQ(b1.face, b.face);
