@@ -18,6 +18,10 @@ using OpenMesh::FaceHandle;
 using OpenMesh::HalfedgeHandle;
 using OpenMesh::VertexHandle;
 
+// Faces whose height over their longest edge is below this fraction of it are cut in a
+// parameter chart (see cut_face).
+constexpr double kThinChart = 1e-6;
+
 struct Chord {
   int a, b, contour;
 };
@@ -103,8 +107,14 @@ struct Builder {
       ++out.stats.snapped_to_vertex;
       return overlay_vertex_of_base(out, mesh, c[corner]);
     }
-    for (int slot = 0; slot < 3; ++slot) {
+    // The point's own edge first: a zero-area face has edges that overlap in space, and a
+    // point on one of them is also within the tolerance of another, whose other face is
+    // not where the outline goes.
+    const int own = sp.kind == SurfacePointKind::Edge && sp.element >= 0 && sp.element < 3 ? sp.element : 0;
+    for (int k = 0; k < 3; ++k) {
+      const int slot = (own + k) % 3;
       Vec3 a = P[slot], e = P[(slot + 1) % 3] - a;
+      if (!(glm::dot(e, e) > 0.0)) continue;  // coincident corners: their points snapped above
       double s = glm::clamp(glm::dot(pos - a, e) / glm::dot(e, e), 0.0, 1.0);
       bool on = sp.kind == SurfacePointKind::Edge && sp.element == slot;
       if (on) {
@@ -234,11 +244,28 @@ void Builder::cut_face(int f) {
   auto c = face_corners(mesh, fh);
   Vec3 P[3] = {point(mesh, c[0]), point(mesh, c[1]), point(mesh, c[2])};
   // The face's own chart: corner 0 at the origin, corner 1 on +x, corner 2 above (CCW).
-  double l01 = glm::length(P[1] - P[0]);
-  Vec3 ex = (P[1] - P[0]) / l01;
-  Vec3 nrm = glm::normalize(glm::cross(P[1] - P[0], P[2] - P[0]));
-  Vec3 ey = glm::cross(nrm, ex);
-  Vec2 Q[3] = {{0, 0}, {l01, 0}, {glm::dot(P[2] - P[0], ex), glm::dot(P[2] - P[0], ey)}};
+  // A face too thin for one (zero area: collinear or coincident corners; or a needle whose
+  // height is below kThinChart of its longest edge, where chart coordinates would be mostly
+  // rounding) is cut in an equilateral parameter triangle instead. Every overlay position
+  // comes from barycentrics or edge parameters, and the affine map between the two charts
+  // keeps which points lie on which chords and where chords cross; only the triangles'
+  // shapes differ (and on a zero-area face they all have zero area anyway).
+  Vec2 Q[3];
+  const double l01 = glm::length(P[1] - P[0]);
+  const double longest = std::max({l01, glm::length(P[2] - P[1]), glm::length(P[0] - P[2])});
+  const Vec3 cr = glm::cross(P[1] - P[0], P[2] - P[0]);
+  if (glm::length(cr) > kThinChart * longest * longest) {
+    Vec3 ex = (P[1] - P[0]) / l01;
+    Vec3 nrm = glm::normalize(cr);
+    Vec3 ey = glm::cross(nrm, ex);
+    Q[0] = {0, 0};
+    Q[1] = {l01, 0};
+    Q[2] = {glm::dot(P[2] - P[0], ex), glm::dot(P[2] - P[0], ey)};
+  } else {
+    Q[0] = {0, 0};
+    Q[1] = {1, 0};
+    Q[2] = {0.5, 0.5 * std::sqrt(3.0)};
+  }
 
   // The outline of the face: corners and the vertices on its edges, CCW.
   std::vector<int> loop;

@@ -4,7 +4,9 @@
 // base edge at parameter t (shared by both faces of the edge), or a face interior. Points
 // within a small length tolerance of a vertex or edge snap to it, so no slivers appear.
 // Each face the contours touch is retriangulated with its constraint segments: a fast path
-// for a single chord, CGAL's constrained Delaunay triangulation for everything else.
+// for a single chord, CGAL's constrained Delaunay triangulation for everything else. A face
+// of (nearly) zero area, which has no plane of its own, is triangulated in its barycentric
+// parameter triangle: the same connectivity, every position finite (zero-area triangles).
 #pragma once
 
 #include <array>
