@@ -320,6 +320,10 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     mg.hit_boundary = g.map.hit_boundary;
     if (mg.hit_boundary)
       out.warnings.push_back(name + " reaches the mesh boundary; its outline stops at the boundary");
+    mg.trace_stopped = g.map.trace_stopped;
+    if (mg.trace_stopped)
+      out.warnings.push_back(name + " could not be mapped: a straightest geodesic stopped inside the mesh "
+                             "(a degenerate face it cannot cross); its outline is misplaced");
     tm.control_points += static_cast<int>(g.map.points.size());
   }
 

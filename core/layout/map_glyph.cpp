@@ -28,13 +28,14 @@ CurveFrame frame_from_trace(const MeshGeometry& geom, const TraceResult& tr, dou
 struct Traced {
   SurfacePoint end;
   bool hit_boundary = false;
+  bool stopped = false;  // stopped inside the mesh (a degenerate face, or the step limit)
 };
 
 Traced trace(const MeshGeometry& geom, const SurfacePoint& from, Vec2 v) {
   const double len = glm::length(v);
-  if (!(len > 0.0)) return {from, false};
+  if (!(len > 0.0)) return {from, false, false};
   const TraceResult tr = trace_geodesic(geom, from, v / len, len);
-  return {tr.end, tr.hit_boundary || tr.hit_step_limit};
+  return {tr.end, tr.hit_boundary, tr.hit_degenerate_face || tr.hit_step_limit};
 }
 
 }  // namespace
@@ -85,7 +86,8 @@ ExtendedFrame frame_at(const MeshGeometry& geom, const PlacementCurve& curve, do
   const TraceResult tr =
       trace_geodesic(geom, end.point, before ? -end.T_face : end.T_face, extra);
   ef.frame = frame_from_trace(geom, tr, s, before);
-  ef.hit_boundary = tr.hit_boundary || tr.hit_step_limit;
+  ef.hit_boundary = tr.hit_boundary;
+  ef.trace_stopped = tr.hit_degenerate_face || tr.hit_step_limit;
   return ef;
 }
 
@@ -94,6 +96,7 @@ GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve,
   GlyphMapping gm;
   gm.origin = frame_at(geom, curve, s_origin);
   gm.hit_boundary = gm.origin.hit_boundary;
+  gm.trace_stopped = gm.origin.trace_stopped;
   const CurveFrame& o = gm.origin.frame;
   const size_t n = sk.em.size();
   gm.points.resize(n);
@@ -108,10 +111,12 @@ GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve,
       const ExtendedFrame f = q.x == 0.0 ? gm.origin : frame_at(geom, curve, s_origin + q.x);
       t = trace(geom, f.frame.point, f.frame.N_face * q.y);
       t.hit_boundary = t.hit_boundary || f.hit_boundary;
+      t.stopped = t.stopped || f.trace_stopped;
       gm.max_h_kappa = std::max(gm.max_h_kappa, q.y * f.frame.kappa_g);
     }
     if (q.x != 0.0 || q.y != 0.0) ++gm.traces;
     gm.hit_boundary = gm.hit_boundary || t.hit_boundary;
+    gm.trace_stopped = gm.trace_stopped || t.stopped;
     gm.points[i] = t.end;
     gm.world[i] = position(geom, t.end);
     const Vec3 d = gm.world[i] - o.position;

@@ -35,6 +35,7 @@ GlyphSkeleton make_glyph_skeleton(const ShapedGlyph& glyph);
 struct ExtendedFrame {
   CurveFrame frame;
   bool hit_boundary = false;
+  bool trace_stopped = false;  // that continuation stopped inside the mesh (TraceResult::hit_degenerate_face, step limit)
 };
 ExtendedFrame frame_at(const MeshGeometry& geom, const PlacementCurve& curve, double s);
 
@@ -45,6 +46,7 @@ struct GlyphMapping {
   std::vector<Vec2> chart;            // their coordinates in the origin's tangent plane (T, N)
   double max_h_kappa = 0.0;           // dynamic: max over points of y·scale·kappa_g(s) (>= 1: fold)
   bool hit_boundary = false;          // some trace stopped at a mesh boundary
+  bool trace_stopped = false;         // some trace stopped inside the mesh (degenerate face, step limit)
   int traces = 0;                     // straightest geodesics traced
 };
 GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve,

@@ -35,6 +35,7 @@ struct MappedGlyph {
   double self_intersection_shift = 0.0;  // this glyph's own shift for self-intersection (dynamic)
   double collision_shift = 0.0;          // this glyph's own shift for collisions
   bool hit_boundary = false;             // some trace of this glyph stopped at a mesh boundary
+  bool trace_stopped = false;            // some trace stopped inside the mesh (a degenerate face it cannot cross)
   bool self_intersecting = false;        // a self-intersection remained (no shift resolved it)
   bool colliding = false;                // a collision remained (no shift resolved it)
   bool outline_failed = false;           // some outline path could not be found (contour partial)
