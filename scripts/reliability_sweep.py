@@ -566,6 +566,13 @@ def verdict(args, surfaces, cases):
     return share, len(placed), failures
 
 
+def refusal_pattern(message):
+    """A refusal without its numbers, text and glyph names, for counting alike ones."""
+    message = re.sub(r"\(\"[^\"]*\"\)", "(TEXT)", message)
+    message = re.sub(r"'[^']*'", "'G'", message)
+    return re.sub(r"-?\d+(\.\d+)?(e[-+]?\d+)?", "#", message)[:100]
+
+
 def main(argv):
     args = parse_args(argv)
     command = "cd %s && %s" % (shlex.quote(os.getcwd()),
@@ -590,7 +597,7 @@ def main(argv):
 
     print_table(surfaces, cases)
     share, placed, failures = verdict(args, surfaces, cases)
-    refusals = collections.Counter(re.sub(r"[-\d.e]+", "#", c["message"])[:120]
+    refusals = collections.Counter(refusal_pattern(c["message"])
                                    for c in cases if c["class"] == "refused")
     if refusals:
         print("most frequent refusals:")
