@@ -156,6 +156,33 @@ struct Directions {
   bool per_piece = false;
 };
 
+// Slivers of the cut (faces a tiny fraction of an edge high) turn over under any direction
+// field that is not constant across them, however smooth. Where an offset face of T_F would
+// turn over, its corners take their mean direction (the face is then translated, which
+// keeps its orientation), for a few rounds, since a change reaches the neighbours.
+void relax_folds(const Prepared& p, Directions& dir, double d) {
+  const TextRegion& region = *p.region;
+  auto pos = [&](int v) { return region.vertices[v].position; };
+  for (int round = 0; round < 8; ++round) {
+    bool changed = false;
+    for (size_t i = 0; i < region.triangles.size(); ++i) {
+      if (!region.inside[i]) continue;
+      const auto& t = region.triangles[i];
+      auto q = [&](int k) { return pos(t[k]) + d * dir.at_vertex[t[k]]; };
+      const Vec3 n0 = glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0]));
+      if (glm::dot(n0, glm::cross(q(1) - q(0), q(2) - q(0))) > 0) continue;
+      const Vec3 sum = dir.at_vertex[t[0]] + dir.at_vertex[t[1]] + dir.at_vertex[t[2]];
+      if (!(glm::length(sum) > 0)) continue;
+      const Vec3 mean = glm::normalize(sum);
+      if (dir.at_vertex[t[0]] == mean && dir.at_vertex[t[1]] == mean && dir.at_vertex[t[2]] == mean)
+        continue;  // already translated: a fold no direction change can undo here
+      for (int v : t) dir.at_vertex[v] = mean;
+      changed = true;
+    }
+    if (!changed) break;
+  }
+}
+
 Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
                            const Field& field, double d) {
   const TextRegion& region = *p.region;
@@ -184,6 +211,7 @@ Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Pre
       auto it = smooth.find(b);
       return it != smooth.end() ? it->second : geom.vertex_normals[b];
     });
+  relax_folds(p, dir, d);
   return dir;
 }
 
