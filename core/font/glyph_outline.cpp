@@ -1,77 +1,143 @@
-// Glyph outlines through FreeType: FT_Outline_Decompose on the unscaled, unhinted outline
-// (font units, divided by units_per_EM into em units). Decomposition makes TrueType's
-// implied on-curve points explicit; we drop zero-length segments and normalise the
-// orientation from the geometry.
+// Glyph outlines through FreeType: the unscaled, unhinted outline (font units, divided by
+// units_per_EM into em units), walked point by point from its on/off-curve tags rather
+// than through FT_Outline_Decompose, whose integer arithmetic rounds TrueType's implied
+// on-curve points (the midpoint of two consecutive off-curve points, TrueType reference
+// manual, 'glyf' table) to whole font units. Here every point is held in half font units,
+// so each implied point is exact, and each coordinate becomes em units with one rounding.
+// Zero-length segments are dropped and the orientation is normalised from the geometry.
 #include <cmath>
 
 #include "core/base/errors.h"
 #include "core/font/font.h"
 #include "core/font/font_impl.h"
-#include FT_OUTLINE_H
 #include "core/font/normalize_orientation.h"
 
 namespace geotext {
 
 namespace {
 
-struct Decomposer {
-  double scale = 1.0;  // 1 / units_per_EM
+// A point in half font units: twice the font's integer coordinates, so that the midpoint
+// of two of them is again an integer pair.
+struct Half {
+  long long x = 0, y = 0;
+  bool operator==(const Half&) const = default;
+};
+Half half_of(const FT_Vector& v) { return {2LL * v.x, 2LL * v.y}; }
+Half midpoint(Half a, Half b) { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
+
+struct ContourBuilder {
+  double per_half_unit = 2.0;  // 2 * units_per_EM: half font units per em
   std::vector<Contour> contours;
   Contour current;
-  Vec2 start{0.0}, pen{0.0};
+  Half start, pen;
 
-  Vec2 to_em(const FT_Vector* v) const { return Vec2(double(v->x) * scale, double(v->y) * scale); }
+  Vec2 to_em(Half p) const { return Vec2(double(p.x) / per_half_unit, double(p.y) / per_half_unit); }
 
-  void add(SegmentKind kind, std::initializer_list<Vec2> rest) {
+  void move_to(Half p) {
+    close();
+    start = pen = p;
+  }
+
+  void add(SegmentKind kind, std::initializer_list<Half> rest) {
+    bool degenerate = true;
+    for (const Half& q : rest) degenerate = degenerate && q == pen;
+    if (degenerate) return;  // a zero-length segment: nothing to draw, and no tangent
     Segment s;
     s.kind = kind;
-    s.p[0] = pen;
-    int k = 1;
-    bool degenerate = true;
-    for (const Vec2& q : rest) {
-      s.p[size_t(k++)] = q;
-      degenerate = degenerate && q == pen;
-    }
-    if (degenerate) return;  // a zero-length segment: nothing to draw, and no tangent
+    s.p[0] = to_em(pen);
+    size_t k = 1;
+    for (const Half& q : rest) s.p[k++] = to_em(q);
     current.segments.push_back(s);
-    pen = s.end();
+    pen = *(rest.end() - 1);
   }
 
   void close() {
-    if (pen != start) add(SegmentKind::Line, {start});
+    if (!(pen == start)) add(SegmentKind::Line, {start});
     if (!current.segments.empty()) contours.push_back(std::move(current));
     current = Contour{};
-  }
-
-  static int move_to(const FT_Vector* to, void* user) {
-    auto* d = static_cast<Decomposer*>(user);
-    d->close();
-    d->start = d->pen = d->to_em(to);
-    return 0;
-  }
-  static int line_to(const FT_Vector* to, void* user) {
-    auto* d = static_cast<Decomposer*>(user);
-    d->add(SegmentKind::Line, {d->to_em(to)});
-    return 0;
-  }
-  static int conic_to(const FT_Vector* c, const FT_Vector* to, void* user) {
-    auto* d = static_cast<Decomposer*>(user);
-    d->add(SegmentKind::Quadratic, {d->to_em(c), d->to_em(to)});
-    return 0;
-  }
-  static int cubic_to(const FT_Vector* c1, const FT_Vector* c2, const FT_Vector* to, void* user) {
-    auto* d = static_cast<Decomposer*>(user);
-    d->add(SegmentKind::Cubic, {d->to_em(c1), d->to_em(c2), d->to_em(to)});
-    return 0;
+    pen = start;
   }
 };
+
+enum class Tag { On, Conic, Cubic };
+Tag tag_of(char t) {
+  switch (FT_CURVE_TAG(t)) {
+    case FT_CURVE_TAG_ON: return Tag::On;
+    case FT_CURVE_TAG_CONIC: return Tag::Conic;
+    default: return Tag::Cubic;
+  }
+}
+
+// One contour of points [first, last], walked as FreeType's own decomposition does (a
+// contour may begin off-curve: it then starts at its last point if that is on-curve, else
+// at the implied point between its last and first points), but with exact midpoints.
+// Returns false for a malformed contour (one beginning with a cubic control point, or a
+// cubic control point not followed by a second one).
+bool walk_contour(const FT_Outline& o, int first, int last, ContourBuilder& b) {
+  auto point = [&](int i) { return half_of(o.points[i]); };
+  auto tag = [&](int i) { return tag_of(o.tags[i]); };
+  if (tag(first) == Tag::Cubic) return false;
+  Half start = point(first);
+  int i = first + 1;
+  int end = last;  // the last point still to visit
+  if (tag(first) == Tag::Conic) {
+    if (tag(last) == Tag::On) {
+      start = point(last);
+      end = last - 1;
+    } else {
+      start = midpoint(point(first), point(last));
+    }
+    i = first;  // the first point is a control point of the first segment
+  }
+  b.move_to(start);
+  while (i <= end) {
+    switch (tag(i)) {
+      case Tag::On:
+        b.add(SegmentKind::Line, {point(i)});
+        ++i;
+        break;
+      case Tag::Conic: {
+        Half control = point(i++);
+        for (;;) {
+          if (i > end) {
+            b.add(SegmentKind::Quadratic, {control, start});
+            break;
+          }
+          if (tag(i) == Tag::On) {
+            b.add(SegmentKind::Quadratic, {control, point(i++)});
+            break;
+          }
+          if (tag(i) != Tag::Conic) return false;
+          const Half next = point(i++);
+          b.add(SegmentKind::Quadratic, {control, midpoint(control, next)});
+          control = next;
+        }
+        break;
+      }
+      case Tag::Cubic: {
+        if (i + 1 > end || tag(i + 1) != Tag::Cubic) return false;
+        const Half c1 = point(i), c2 = point(i + 1);
+        i += 2;
+        if (i <= end) {
+          if (tag(i) != Tag::On) return false;
+          b.add(SegmentKind::Cubic, {c1, c2, point(i++)});
+        } else {
+          b.add(SegmentKind::Cubic, {c1, c2, start});
+        }
+        break;
+      }
+    }
+  }
+  b.close();
+  return true;
+}
 
 }  // namespace
 
 GlyphOutline Font::glyph_outline(uint32_t glyph_id) const {
   const FontImpl& f = *impl_;
-  Decomposer d;
-  d.scale = 1.0 / f.units_per_em;
+  ContourBuilder b;
+  b.per_half_unit = 2.0 * f.units_per_em;
   {
     std::lock_guard<std::mutex> lock(f.ft_mutex);
     if (auto it = f.outlines.find(glyph_id); it != f.outlines.end()) return it->second;
@@ -86,19 +152,19 @@ GlyphOutline Font::glyph_outline(uint32_t glyph_id) const {
     FT_GlyphSlot slot = f.face->glyph;
     if (slot->format != FT_GLYPH_FORMAT_OUTLINE)
       throw FontError("glyph id " + std::to_string(glyph_id) + " of '" + f.file + "' has no vector outline");
-    FT_Outline_Funcs funcs{};
-    funcs.move_to = &Decomposer::move_to;
-    funcs.line_to = &Decomposer::line_to;
-    funcs.conic_to = &Decomposer::conic_to;
-    funcs.cubic_to = &Decomposer::cubic_to;
-    if (FT_Error err = FT_Outline_Decompose(&slot->outline, &funcs, &d))
-      throw FontError("glyph id " + std::to_string(glyph_id) + " of '" + f.file +
-                      "' has a malformed outline (FreeType error " + std::to_string(err) + ")");
+    const FT_Outline& o = slot->outline;
+    int first = 0;
+    for (int c = 0; c < o.n_contours; ++c) {
+      const int last = o.contours[c];
+      if (last < first || last >= o.n_points || !walk_contour(o, first, last, b))
+        throw FontError("glyph id " + std::to_string(glyph_id) + " of '" + f.file + "' has a malformed outline (contour " +
+                        std::to_string(c) + ")");
+      first = last + 1;
+    }
   }
-  d.close();
 
   GlyphOutline out;
-  out.contours = std::move(d.contours);
+  out.contours = std::move(b.contours);
   normalize_orientation(out.contours);
   bool first = true;
   for (const Contour& c : out.contours)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "tests/support/font_reference.h"
 #include "tests/support/test_support.h"
 
 namespace geotext {
@@ -66,6 +67,42 @@ TEST(CliOutline, CffFontGivesCubicsInJson) {
         EXPECT_EQ(s.at("points").size(), 4u);
       }
   EXPECT_GT(cubics, 0);
+}
+
+// Every point of `--json`, TrueType's implied on-curve points included, is the font's own
+// point (read by fontTools) over units_per_em, to the last bit: the JSON numbers round-trip.
+TEST(CliOutline, JsonPointsAreTheFontsPointsExactly) {
+  for (const char* font : {"Liberation Sans", "/usr/share/fonts/opentype/urw-base35/NimbusSans-Regular.otf"}) {
+    SCOPED_TRACE(font);
+    const auto r = run_geotext(std::string("outline --text GeoTextSg --font '") + font + "' --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    std::vector<uint32_t> ids;
+    for (const auto& g : j.at("glyphs")) ids.push_back(g.at("glyph_id").get<uint32_t>());
+    std::string why;
+    const auto ref = test::read_font_reference(j.at("font").at("file").get<std::string>(),
+                                               j.at("font").at("face_index").get<int>(), ids, why);
+    if (!ref) GTEST_SKIP() << why;
+    EXPECT_EQ(j.at("font").at("units_per_em").get<int>(), ref->units_per_em);
+    for (const auto& g : j.at("glyphs")) {
+      std::vector<std::vector<Segment>> got;
+      for (const auto& c : g.at("contours")) {
+        got.emplace_back();
+        for (const auto& js : c.at("segments")) {
+          Segment s;
+          const std::string kind = js.at("kind");
+          s.kind = kind == "line" ? SegmentKind::Line : kind == "quadratic" ? SegmentKind::Quadratic : SegmentKind::Cubic;
+          ASSERT_EQ(js.at("points").size(), static_cast<size_t>(s.point_count()));
+          for (int k = 0; k < s.point_count(); ++k)
+            s.p[size_t(k)] = Vec2(js.at("points")[k][0].get<double>(), js.at("points")[k][1].get<double>());
+          got.back().push_back(s);
+        }
+      }
+      std::string detail;
+      EXPECT_EQ(test::outline_mismatch(got, ref->glyphs.at(g.at("glyph_id").get<uint32_t>()), ref->units_per_em, &detail), 0.0)
+          << "glyph '" << g.at("text").get<std::string>() << "' " << detail;
+    }
+  }
 }
 
 TEST(CliOutline, SvgIsWrittenWithRealPathCommands) {

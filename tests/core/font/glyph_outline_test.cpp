@@ -1,11 +1,12 @@
 // Glyph outlines from real fonts: contour counts, segment kinds, closure and orientation,
-// in em units.
+// in em units; every point equal to the font's own, read independently by fontTools.
 #include <gtest/gtest.h>
 
 #include "core/base/errors.h"
 
 #include "core/font/font.h"
 #include "core/font/normalize_orientation.h"
+#include "tests/support/font_reference.h"
 
 namespace geotext {
 namespace {
@@ -103,6 +104,52 @@ TEST(GlyphOutline, EveryPrintableAsciiGlyphIsWellFormed) {
       EXPECT_GT(area, 0.0);
     }
   }
+}
+
+std::vector<std::vector<Segment>> segments_of(const GlyphOutline& o) {
+  std::vector<std::vector<Segment>> out;
+  for (const Contour& c : o.contours) out.push_back(c.segments);
+  return out;
+}
+
+// Every segment, implied TrueType on-curve points included, equals the font's own points
+// divided by units_per_EM: read by fontTools, exact arithmetic on both sides, so the
+// difference is zero, not small.
+void expect_outlines_equal_the_font(const Font& f, const std::u32string& text) {
+  std::vector<uint32_t> ids;
+  for (char32_t c : text) ids.push_back(f.glyph_index(c));
+  std::string why;
+  const auto ref = test::read_font_reference(f.file(), f.face_index(), ids, why);
+  if (!ref) GTEST_SKIP() << why;
+  ASSERT_EQ(ref->units_per_em, f.units_per_em());
+  for (uint32_t id : ids) {
+    std::string detail;
+    const GlyphOutline o = f.glyph_outline(id);
+    EXPECT_EQ(test::outline_mismatch(segments_of(o), ref->glyphs.at(id), ref->units_per_em, &detail), 0.0)
+        << f.family() << " glyph " << id << ": " << detail;
+  }
+}
+
+TEST(GlyphOutline, TrueTypeOutlinesEqualTheFontsPointsExactly) {
+  expect_outlines_equal_the_font(load_font("Liberation Sans"), U"GeoText");
+  expect_outlines_equal_the_font(load_font("DejaVu Sans:bold"), U"GeoText&@8%");
+}
+
+TEST(GlyphOutline, CffOutlinesEqualTheFontsPointsExactly) {
+  expect_outlines_equal_the_font(load_font("/usr/share/fonts/opentype/urw-base35/NimbusSans-Regular.otf"), U"Sg");
+  expect_outlines_equal_the_font(load_font(kNimbusOtf), U"GeoText");
+}
+
+// Liberation Sans 'o' has the off-curve points (328, -20) and (86, 269) in a row
+// (fontTools: ttx -t glyf); the on-curve point between them is their exact midpoint,
+// (207, 124.5) font units, which integer decomposition would round to (207, 124).
+TEST(GlyphOutline, ImpliedOnCurvePointIsTheExactMidpoint) {
+  const GlyphOutline o = outline_of(load_font("Liberation Sans"), U'o');
+  const Vec2 want(207.0 / 2048.0, 124.5 / 2048.0);
+  int found = 0;
+  for (const Contour& c : o.contours)
+    for (const Segment& s : c.segments) found += (s.p[0] == want) + (s.end() == want);
+  EXPECT_EQ(found, 2) << "the implied point ends one quadratic and starts the next";
 }
 
 TEST(GlyphOutline, SpaceIsEmptyAndBadGlyphIdThrows) {
