@@ -1,7 +1,11 @@
 // Planar overlap tests for layout; see glyph_overlap.h.
 #include "core/layout/glyph_overlap.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/convex_hull_2.h>
+
 #include <algorithm>
+#include <iterator>
 #include <limits>
 
 namespace geotext {
@@ -96,6 +100,18 @@ bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, doub
     return false;
   };
   return !separated_on_edges_of(a) && !separated_on_edges_of(b);
+}
+
+std::vector<Vec2> convex_hull(const std::vector<Vec2>& points) {
+  using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
+  std::vector<Point> in, hull;
+  in.reserve(points.size());
+  for (const Vec2& p : points) in.emplace_back(p.x, p.y);
+  CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(hull));
+  std::vector<Vec2> out;
+  out.reserve(hull.size());
+  for (const Point& p : hull) out.emplace_back(p.x(), p.y());
+  return out;
 }
 
 }  // namespace geotext

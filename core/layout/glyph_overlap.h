@@ -1,7 +1,7 @@
 // Planar tests behind self-intersection (GeoText paper §4.1) and collision (§4.2) avoidance,
-// done in a glyph's local chart (the tangent plane at its origin, axes T and N).
-// Collisions use an exact separating-axis test on convex quadrilaterals: the paper's
-// corner-in-box winding test misses two boxes that cross without a corner inside.
+// done in charts true to the surface (the curve's development, develop_curve.h; the log map
+// at a glyph origin). Collisions use an exact separating-axis test on convex polygons: the
+// paper's corner-in-box winding test misses two boxes that cross without a corner inside.
 #pragma once
 
 #include <array>
@@ -25,5 +25,9 @@ int count_crossings(const std::vector<std::vector<Vec2>>& polylines);
 // True when convex polygons a and b (CCW or CW) overlap by more than eps along every
 // separating axis candidate (the edge normals of both): touching is not overlapping.
 bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps);
+
+// The convex hull of a point set, counter-clockwise, without collinear points (CGAL's
+// convex_hull_2 with exact predicates).
+std::vector<Vec2> convex_hull(const std::vector<Vec2>& points);
 
 }  // namespace geotext

@@ -14,13 +14,12 @@
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
 #include "core/base/timing.h"
+#include "core/layout/glyph_box.h"
 #include "core/layout/glyph_overlap.h"
 #include "core/layout/map_glyph.h"
 
 namespace geotext {
 namespace {
-
-
 
 struct GlyphState {
   GlyphSkeleton sk;
@@ -31,48 +30,8 @@ struct GlyphState {
   double trim_hi = std::numeric_limits<double>::infinity();
   int em_crossings = 0;  // crossings of the flat outline itself (overlapping contours)
   GlyphMapping map;
-  std::array<Vec3, 4> box{};  // world corners, CCW about n
-  Vec3 box_centre{0.0};
-  double box_radius = 0.0;
+  GlyphBox box;
 };
-
-// Oriented box of a mapped glyph in its own chart: extents of the mapped control points
-// (their hull contains each planar Bézier), x clipped to the trims.
-void compute_box(GlyphState& g, double scale) {
-  const CurveFrame& o = g.map.origin.frame;
-  if (g.map.chart.empty()) {
-    g.box.fill(o.position);
-    g.box_centre = o.position;
-    g.box_radius = 0.0;
-    return;
-  }
-  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
-  for (const Vec2& q : g.map.chart) {
-    x0 = std::min(x0, q.x);
-    x1 = std::max(x1, q.x);
-    y0 = std::min(y0, q.y);
-    y1 = std::max(y1, q.y);
-  }
-  x0 = std::max(x0, g.trim_lo * scale);
-  x1 = std::min(x1, g.trim_hi * scale);
-  if (x1 < x0) x1 = x0;
-  auto at = [&](double x, double y) { return o.position + o.T * x + o.N * y; };
-  g.box = {at(x0, y0), at(x1, y0), at(x1, y1), at(x0, y1)};
-  g.box_centre = at(0.5 * (x0 + x1), 0.5 * (y0 + y1));
-  g.box_radius = 0.5 * std::hypot(x1 - x0, y1 - y0);
-}
-
-bool box_overlaps(const GlyphState& a, const GlyphState& b, double eps) {
-  if (a.sk.empty() || b.sk.empty()) return false;
-  if (glm::length(a.box_centre - b.box_centre) > a.box_radius + b.box_radius + eps) return false;
-  const CurveFrame& o = b.map.origin.frame;
-  auto chart = [&](const std::array<Vec3, 4>& box) {
-    std::vector<Vec2> q;
-    for (const Vec3& c : box) q.emplace_back(glm::dot(c - o.position, o.T), glm::dot(c - o.position, o.N));
-    return q;
-  };
-  return convex_overlap(chart(a.box), chart(b.box), eps);
-}
 
 // Smallest shift d in (0, limit] for which bad(d) is false: doubling steps from `step`,
 // then bisection to `tol`. nullopt when even the limit is bad.
@@ -213,21 +172,22 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
       gs[k].trim_lo = std::max(gs[k].trim_lo, mid - b.line_x);
     }
 
+  const CurveDevelopment dev = develop_curve(geom, curve);
   auto map_at = [&](GlyphState& g, double s) {
-    g.map = map_glyph(geom, curve, g.sk, opt.mapping, scale, s);
+    g.map = map_glyph(geom, curve, dev, g.sk, opt.mapping, scale, s);
     tm.traces += g.map.traces;
     g.s = s;
-    compute_box(g, scale);
+    g.box = make_glyph_box(dev, g.map, opt.mapping, s, scale, g.sk.min, g.sk.max, g.trim_lo, g.trim_hi);
   };
   auto folds = [&](const GlyphState& g) {
     if (g.sk.empty()) return false;
     if (g.map.max_h_kappa >= 1.0) return true;
     return count_crossings(chart_outline(g.sk, g.map.chart, opt.samples)) > g.em_crossings;
   };
-  const double eps = 1e-7 * scale;
+  BoxTestContext box_test{geom, curve, dev, opt.path, 1e-7 * scale};
   auto collides = [&](const GlyphState& g, int k) {
     for (int j = 0; j < k; ++j)
-      if (box_overlaps(gs[j], g, eps)) return true;
+      if (glyph_boxes_overlap(box_test, gs[j].box, g.box)) return true;
     return false;
   };
 
@@ -315,7 +275,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     mg.n = o.n;
     mg.start_s = g.s;
     mg.shift = g.s - g.base_s;
-    mg.box = g.box;
+    mg.box = g.box.world;
     mg.control_points = g.map.points;
     mg.hit_boundary = g.map.hit_boundary;
     if (mg.hit_boundary)
@@ -338,6 +298,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
   }
   tm.curves_ms = ms_since(t_curves);
   tm.glyphs = n;
+  tm.traces += box_test.traces;
   tm.total_ms = ms_since(t_total);
   if (timings) *timings = tm;
   return out;

@@ -4,7 +4,9 @@
 // (x picks the arc length, y is traced along ±N there) mapping, rebuilds each outline
 // segment as a geodesic line / Bézier, shifts glyphs along the curve to remove dynamic
 // self-intersections (§4.1) and inter-glyph collisions (§4.2, exact separating-axis test on
-// oriented boxes), and returns the MappedText the cutting stage consumes.
+// oriented boxes), and returns the MappedText the cutting stage consumes. Both tests run in
+// charts true to the surface (the curve's development, develop_curve.h; the log map at a
+// glyph origin, glyph_box.h), so a glyph wrapped round a thin part of the mesh is neither.
 #pragma once
 
 #include <string>

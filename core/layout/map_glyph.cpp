@@ -91,10 +91,12 @@ ExtendedFrame frame_at(const MeshGeometry& geom, const PlacementCurve& curve, do
   return ef;
 }
 
-GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve,
+GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve, const CurveDevelopment& dev,
                        const GlyphSkeleton& sk, Mapping mapping, double scale, double s_origin) {
   GlyphMapping gm;
   gm.origin = frame_at(geom, curve, s_origin);
+  gm.chart_origin = developed_frame(dev, s_origin);
+  const DevelopedFrame& od = gm.chart_origin;
   gm.hit_boundary = gm.origin.hit_boundary;
   gm.trace_stopped = gm.origin.trace_stopped;
   const CurveFrame& o = gm.origin.frame;
@@ -107,20 +109,21 @@ GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve,
     Traced t;
     if (mapping == Mapping::Static) {
       t = trace(geom, o.point, o.T_face * q.x + o.N_face * q.y);
+      gm.chart[i] = od.position + od.T * q.x + od.N * q.y;
     } else {
       const ExtendedFrame f = q.x == 0.0 ? gm.origin : frame_at(geom, curve, s_origin + q.x);
       t = trace(geom, f.frame.point, f.frame.N_face * q.y);
       t.hit_boundary = t.hit_boundary || f.hit_boundary;
       t.stopped = t.stopped || f.trace_stopped;
       gm.max_h_kappa = std::max(gm.max_h_kappa, q.y * f.frame.kappa_g);
+      const DevelopedFrame fd = q.x == 0.0 ? od : developed_frame(dev, s_origin + q.x);
+      gm.chart[i] = fd.position + fd.N * q.y;
     }
     if (q.x != 0.0 || q.y != 0.0) ++gm.traces;
     gm.hit_boundary = gm.hit_boundary || t.hit_boundary;
     gm.trace_stopped = gm.trace_stopped || t.stopped;
     gm.points[i] = t.end;
     gm.world[i] = position(geom, t.end);
-    const Vec3 d = gm.world[i] - o.position;
-    gm.chart[i] = Vec2(glm::dot(d, o.T), glm::dot(d, o.N));
   }
   return gm;
 }

@@ -10,6 +10,7 @@
 
 #include "core/curve/placement_curve.h"
 #include "core/font/glyph_run.h"
+#include "core/layout/develop_curve.h"
 #include "core/layout/layout_text.h"
 
 namespace geotext {
@@ -43,13 +44,16 @@ struct GlyphMapping {
   ExtendedFrame origin;               // frame at the glyph origin D(s_k)
   std::vector<SurfacePoint> points;   // per skeleton point
   std::vector<Vec3> world;            // their world positions
-  std::vector<Vec2> chart;            // their coordinates in the origin's tangent plane (T, N)
+  DevelopedFrame chart_origin;        // the origin's frame in the curve's development
+  std::vector<Vec2> chart;            // per skeleton point: its place in the development (develop_curve.h)
   double max_h_kappa = 0.0;           // dynamic: max over points of y·scale·kappa_g(s) (>= 1: fold)
   bool hit_boundary = false;          // some trace stopped at a mesh boundary
   bool trace_stopped = false;         // some trace stopped inside the mesh (degenerate face, step limit)
   int traces = 0;                     // straightest geodesics traced
 };
-GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve,
+// Maps every skeleton point of a glyph whose origin is at arc length s_origin, and places it
+// in `dev`, the development of `curve`.
+GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve, const CurveDevelopment& dev,
                        const GlyphSkeleton& skeleton, Mapping mapping, double scale, double s_origin);
 
 }  // namespace geotext

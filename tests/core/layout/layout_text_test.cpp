@@ -14,6 +14,7 @@
 #include "core/mesh/load_mesh.h"
 #include "core/mesh/make_shapes.h"
 #include "tests/core/layout/layout_test_util.h"
+#include "tests/support/exact_sphere.h"
 #include "tests/support/test_support.h"
 
 namespace geotext {
@@ -116,35 +117,49 @@ TEST(LayoutText, PrismCylinderUnrolledEqualsFlatLayout) {
   }
 }
 
-TEST(LayoutText, SphereOutlinesOnSurfaceAndConverge) {
+// Static mapping on the sphere: every control point is the exponential map, on the exact
+// sphere, of (x, y)·size in the glyph's frame at its origin; the mesh answer converges to
+// it as the icosphere is refined, and so does the length of the outlines.
+TEST(LayoutText, SphereOutlinesConvergeToTheExactExponentialMap) {
+  const double R = 5;
   const GlyphRun run = test::shape("GeoText");
-  std::vector<double> lengths;
+  std::vector<double> lengths, errors;
   for (int level : {3, 4, 5}) {
-    const Mesh mesh = make_icosphere({.radius = 5, .subdivisions = level});
+    const Mesh mesh = make_icosphere({.radius = R, .subdivisions = level});
     const MeshGeometry g = make_mesh_geometry(mesh);
     std::vector<Vec3> pts;
-    for (double a : {-0.6, 0.0, 0.6}) pts.push_back(Vec3(std::cos(a), std::sin(a), 0.15) * (5.0 / std::hypot(1.0, 0.15)));
+    for (double a : {-0.6, 0.0, 0.6}) pts.push_back(Vec3(std::cos(a), std::sin(a), 0.15) * (R / std::hypot(1.0, 0.15)));
     const PlacementCurve curve = make_placement_curve(g, surface_points(g, pts));
     LayoutOptions opt;
     opt.size = 1.0;
     opt.align = Align::Center;
     const MappedText mt = layout_text(g, curve, run, opt);
-    double total = 0;
-    const double h = g.max_edge_length;
-    for (const auto& mg : mt.glyphs)
+    double total = 0, worst = 0;
+    for (size_t k = 0; k < mt.glyphs.size(); ++k) {
+      const MappedGlyph& mg = mt.glyphs[k];
+      const Vec3 up = glm::normalize(mg.origin_position), o = up * R;
+      const Vec3 T = glm::normalize(mg.T - glm::dot(mg.T, up) * up), N = glm::cross(up, T);
+      const std::vector<Vec2> em = test::em_control_points(run.glyphs[k]);
+      ASSERT_EQ(mg.control_points.size(), em.size());
+      for (size_t i = 0; i < em.size(); ++i) {
+        const Vec3 exact = test::sphere_exp(R, o, (T * em[i].x + N * em[i].y) * opt.size);
+        worst = std::max(worst, glm::length(position(g, mg.control_points[i]) - exact));
+      }
       for (const auto& c : mg.contours) {
         test::expect_connected(g, c.path);
         const auto ps = path_positions(g, c.path);
-        for (size_t i = 0; i < ps.size(); ++i) {
-          EXPECT_LE(glm::length(ps[i]), 5.0 + 1e-9);
-          EXPECT_GE(glm::length(ps[i]), 5.0 - h * h);  // within the chordal gap of the icosphere
-          total += glm::length(ps[(i + 1) % ps.size()] - ps[i]);
-        }
+        for (size_t i = 0; i < ps.size(); ++i) total += glm::length(ps[(i + 1) % ps.size()] - ps[i]);
       }
+    }
     lengths.push_back(total);
+    errors.push_back(worst);
   }
+  RecordProperty("errors", std::to_string(errors[0]) + " " + std::to_string(errors[1]) + " " + std::to_string(errors[2]));
   EXPECT_LT(std::abs(lengths[2] - lengths[1]), std::abs(lengths[1] - lengths[0]) + 1e-9);
   EXPECT_LT(std::abs(lengths[2] - lengths[1]), 0.01 * lengths[2]);
+  EXPECT_LT(errors[1], errors[0] * 0.6) << errors[0] << " " << errors[1] << " " << errors[2];
+  EXPECT_LT(errors[2], errors[1] * 0.6) << errors[0] << " " << errors[1] << " " << errors[2];
+  EXPECT_LT(errors[2], 3e-3) << errors[2];  // size 1: measured 1.4e-3 em at level 5
 }
 
 // A curve that turns sharply (radius ~0.5) and then runs straight: a tall glyph there folds

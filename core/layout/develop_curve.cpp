@@ -1,0 +1,132 @@
+// The developed placement curve; see develop_curve.h.
+#include "core/layout/develop_curve.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/base/errors.h"
+#include "core/geodesic/trace_geodesic.h"
+
+namespace geotext {
+namespace {
+
+Vec2 unit(double a) { return Vec2(std::cos(a), std::sin(a)); }
+Vec2 rotate(Vec2 v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return Vec2(c * v.x - s * v.y, s * v.x + c * v.y);
+}
+
+// The segment eval_curve uses at s in [0, length]: the last one starting at or before s,
+// moved off zero-length segments.
+int segment_at(const CurveDevelopment& dev, double s) {
+  const int count = static_cast<int>(dev.start.size());
+  int i = static_cast<int>(std::upper_bound(dev.arc.begin(), dev.arc.end(), s) - dev.arc.begin()) - 1;
+  i = std::clamp(i, 0, count - 1);
+  while (i > 0 && dev.arc[i + 1] - dev.arc[i] <= 0.0) --i;
+  while (i + 1 < count && dev.arc[i + 1] - dev.arc[i] <= 0.0) ++i;
+  return i;
+}
+
+DevelopedFrame frame_on_segment(const CurveDevelopment& dev, int i, double s) {
+  DevelopedFrame f;
+  f.T = unit(dev.angle[i]);
+  f.N = Vec2(-f.T.y, f.T.x);
+  f.position = dev.start[i] + f.T * (s - dev.arc[i]);
+  return f;
+}
+
+}  // namespace
+
+CurveDevelopment develop_curve(const MeshGeometry& geom, const PlacementCurve& curve) {
+  const int count = curve.segment_count();
+  GEOTEXT_ASSERT(count >= 1, "develop_curve: empty curve");
+  const int n = static_cast<int>(curve.path.points.size());
+  CurveDevelopment dev;
+  dev.arc = curve.arc;
+  dev.length = curve.length;
+  dev.closed = curve.closed;
+  dev.start.resize(count);
+  dev.angle.resize(count);
+
+  // Each segment's face and direction in that face's frame (eval_curve's face choice).
+  std::vector<int> face(count, -1);
+  std::vector<Vec2> dir(count, Vec2(0.0));
+  for (int i = 0; i < count; ++i) {
+    const auto f = common_face(geom, curve.path.points[i], curve.path.points[(i + 1) % n]);
+    GEOTEXT_ASSERT(f.has_value(), "develop_curve: consecutive curve samples share no face");
+    face[i] = *f;
+    dir[i] = to_face(geom, *f, curve.positions[(i + 1) % n] - curve.positions[i]);
+  }
+  // Signed turning from segment a into segment b (which starts where a ends, or after
+  // zero-length segments there), positive toward N, the direction carried across edges and
+  // around vertices as straightest geodesics carry it (the rule of the curve's kappa_g).
+  auto turning = [&](int a, int b) {
+    Vec2 din = dir[a];
+    const SurfacePoint& at = curve.path.points[(a + 1) % n];
+    if (face[a] != face[b]) {
+      if (!face_contains(geom, face[b], at)) return 0.0;
+      din = direction_in_face(geom, point_in_face(geom, face[a], at), face[a], din, face[b]);
+    }
+    const Vec2 dout = dir[b];
+    return std::atan2(din.x * dout.y - din.y * dout.x, glm::dot(din, dout));
+  };
+  auto nonzero = [&](int i) { return glm::length(dir[i]) > 0.0; };
+
+  Vec2 p(0.0);
+  double a = 0.0;
+  int last = -1;  // the last segment with a length
+  for (int i = 0; i < count; ++i) {
+    if (nonzero(i)) {
+      if (last >= 0) a += turning(last, i);
+      last = i;
+    }
+    dev.start[i] = p;
+    dev.angle[i] = a;
+    p += unit(a) * (curve.arc[i + 1] - curve.arc[i]);
+  }
+  if (dev.closed) {
+    int first = 0;
+    while (first < count && !nonzero(first)) ++first;
+    double end_angle = a;
+    if (last >= 0 && first < count) end_angle += turning(last, first);
+    dev.loop_end = p;
+    dev.loop_turn = end_angle - dev.angle[0];
+  }
+  return dev;
+}
+
+Vec2 apply_loops(const CurveDevelopment& dev, Vec2 p, int loops) {
+  if (!dev.closed) return p;
+  for (; loops > 0; --loops) p = dev.loop_end + rotate(p - dev.start[0], dev.loop_turn);
+  for (; loops < 0; ++loops) p = dev.start[0] + rotate(p - dev.loop_end, -dev.loop_turn);
+  return p;
+}
+
+DevelopedFrame developed_frame(const CurveDevelopment& dev, double s) {
+  if (dev.closed) {
+    // The loop and the arc length within it, as eval_curve wraps s.
+    double u = std::fmod(s, dev.length);
+    if (u < 0) u += dev.length;
+    const int loops = static_cast<int>(std::lround((s - u) / dev.length));
+    DevelopedFrame f = frame_on_segment(dev, segment_at(dev, u), u);
+    if (loops != 0) {
+      f.position = apply_loops(dev, f.position, loops);
+      f.T = rotate(f.T, loops * dev.loop_turn);
+      f.N = Vec2(-f.T.y, f.T.x);
+    }
+    return f;
+  }
+  if (s < 0.0) {
+    DevelopedFrame f = frame_on_segment(dev, segment_at(dev, 0.0), 0.0);
+    f.position += f.T * s;
+    return f;
+  }
+  if (s > dev.length) {
+    DevelopedFrame f = frame_on_segment(dev, segment_at(dev, dev.length), dev.length);
+    f.position += f.T * (s - dev.length);
+    return f;
+  }
+  return frame_on_segment(dev, segment_at(dev, s), s);
+}
+
+}  // namespace geotext

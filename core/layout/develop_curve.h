@@ -1,0 +1,48 @@
+// The placement curve developed into the plane: the surface rolled out along the curve, so
+// that the planar curve has the same arc length and the same turning at every sample (hence
+// the same geodesic curvature). It is the chart in which layout tests a glyph for
+// self-intersection and glyphs for collisions (GeoText paper §4.1-§4.2): a dynamically
+// mapped control point (x, y) lies at gamma(s_k + x·scale) + y·scale·nu there, and a
+// statically mapped one at gamma(s_k) + scale·(x·tau + y·nu) of its origin. On a developable
+// surface (plane, cylinder, cone) this is the surface unrolled, exactly, whatever the glyph's
+// wrap in space; on a curved one it is exact along the curve and along each normal geodesic.
+#pragma once
+
+#include <vector>
+
+#include "core/curve/placement_curve.h"
+
+namespace geotext {
+
+// A frame of the development: gamma(s), its unit tangent tau and normal nu = tau turned +90°.
+struct DevelopedFrame {
+  Vec2 position{0.0};
+  Vec2 T{1.0, 0.0};
+  Vec2 N{0.0, 1.0};
+};
+
+struct CurveDevelopment {
+  std::vector<Vec2> start;     // per sampled segment i: developed position of path point i
+  std::vector<double> angle;   // per sampled segment i: direction of segment i (radians)
+  std::vector<double> arc;     // the curve's cumulative arc length (PlacementCurve::arc)
+  double length = 0.0;         // the curve's arc length
+  bool closed = false;
+  // Closed curves: the rigid motion from one loop of the development to the next (the
+  // holonomy of the loop), p -> loop_end + R(loop_turn) (p - start[0]).
+  Vec2 loop_end{0.0};
+  double loop_turn = 0.0;
+};
+
+// Develops `curve`: O(samples), once per layout.
+CurveDevelopment develop_curve(const MeshGeometry& geom, const PlacementCurve& curve);
+
+// The developed frame at arc length s, on the segment eval_curve(s) uses. Beyond the ends
+// of an open curve the development goes on straight along the end tangent (as frame_at
+// continues the curve by a straightest geodesic); a closed curve is unwrapped, so s and
+// s + length give frames one loop motion apart.
+DevelopedFrame developed_frame(const CurveDevelopment& dev, double s);
+
+// The loop motion applied `loops` times (negative: its inverse); the identity on open curves.
+Vec2 apply_loops(const CurveDevelopment& dev, Vec2 p, int loops);
+
+}  // namespace geotext
