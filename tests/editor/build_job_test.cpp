@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <future>
 #include <memory>
 #include <thread>
@@ -222,20 +224,41 @@ TEST(BuildJob, CancelStopsTheRunningBuild) {
   EXPECT_EQ(out->revision, 5u);
 }
 
-// Closing the editor mid-build: the destructor cancels and joins rather than hanging on the
-// run (the run is let go while the destructor may or may not have set the flag yet; either
-// way it must return, without a race for TSan to find).
-TEST(BuildJob, DestructorReturnsWithABuildInFlight) {
-  Gate gate;
+// Closing the editor mid-build: the destructor cancels the running build and joins its
+// worker. The run is held at its Build stage until well after the destructor began (which
+// sets the cancel flag at once); let go, it must stop at its next checkpoint, reaching no
+// later stage, and the destructor must not return before the run has let go of its stage
+// callback (a destructor that detached instead of joining would return while it sleeps).
+TEST(BuildJob, DestructorCancelsAndJoinsARunningBuild) {
+  std::promise<void> reached, open;
+  std::shared_future<void> go = open.get_future().share();
+  std::atomic<bool> held{false}, destroyed{false}, returned_late{false};
+  std::atomic<int> later_stages{0};
   BuildRequest req = preview_request(6);
-  gate.install(req, PipelineStage::Build);
+  req.options.on_stage = [&](PipelineStage s, size_t item) {
+    if (held) {
+      ++later_stages;
+      return;
+    }
+    if (s != PipelineStage::Build || item != 0) return;
+    held = true;
+    reached.set_value();
+    go.wait();
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (destroyed) returned_late = true;
+  };
   auto job = std::make_unique<BuildJob>();
   job->request(req);
-  gate.reached.get_future().wait();
-  std::thread release([&] { gate.open.set_value(); });
+  reached.get_future().wait();
+  std::thread release([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    open.set_value();
+  });
   job.reset();
+  destroyed = true;
   release.join();
-  SUCCEED();
+  EXPECT_FALSE(returned_late) << "the destructor returned while its run was still in a stage callback";
+  EXPECT_EQ(later_stages.load(), 0) << "the run went on past the destructor's cancel";
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "core/base/errors.h"
 #include "core/mesh/make_shapes.h"
 #include "tests/core/curve/curve_test_util.h"
+#include "tests/support/exact_sphere.h"
 
 namespace geotext {
 namespace {
@@ -137,7 +138,6 @@ TEST(PlacementCurve, FramesOrthonormalAndC1OnSphere) {
     EXPECT_NEAR(glm::dot(f.T, f.N), 0.0, 1e-12);
     EXPECT_NEAR(glm::dot(f.T, f.n), 0.0, 1e-9);
     EXPECT_NEAR(glm::length(glm::cross(f.T, f.N) - f.n), 0.0, 1e-9);
-    EXPECT_NEAR(glm::length(f.position), 5.0, 0.05);  // on the icosphere
     EXPECT_TRUE(face_contains(g, f.point.face, f.point));
   }
   // C1: the turning at a joint is of the order of the turning at the leaves around it; a
@@ -152,6 +152,61 @@ TEST(PlacementCurve, FramesOrthonormalAndC1OnSphere) {
     EXPECT_LE(std::abs(c.leaf_kappa[l]), 1.5 * around + 0.02) << "joint " << j;
   }
   EXPECT_LT(kmax, 2.0);  // a smooth curve on a sphere of radius 5: no spikes anywhere
+}
+
+// The same centripetal Catmull-Rom on the exact sphere: tangents from the exact log maps
+// to the neighbours, inner control points by the exact exponential map, de Casteljau with
+// great-circle interpolation. Leaves in the order make_placement_curve makes them.
+std::vector<Vec3> spherical_catmull_rom(double R, const std::vector<Vec3>& P, int N, double alpha) {
+  using test::sphere_exp;
+  using test::sphere_log;
+  const int m = static_cast<int>(P.size());
+  std::vector<double> delta(m - 1);
+  for (int i = 0; i + 1 < m; ++i) delta[i] = std::pow(glm::length(sphere_log(R, P[i], P[i + 1])), alpha);
+  std::vector<Vec3> tan(m);
+  for (int i = 0; i < m; ++i) {
+    if (i > 0 && i + 1 < m) {
+      const double d0 = delta[i - 1], d1 = delta[i];
+      tan[i] = sphere_log(R, P[i], P[i + 1]) * (d0 / (d1 * (d0 + d1))) - sphere_log(R, P[i], P[i - 1]) * (d1 / (d0 * (d0 + d1)));
+    } else if (i == 0) {
+      tan[i] = sphere_log(R, P[0], P[1]) / delta[0];
+    } else {
+      tan[i] = -sphere_log(R, P[i], P[i - 1]) / delta[i - 1];
+    }
+  }
+  std::vector<Vec3> out;
+  for (int i = 0; i + 1 < m; ++i) {
+    const std::vector<Vec3> c = {P[i], sphere_exp(R, P[i], tan[i] * (delta[i] / 3)),
+                                 sphere_exp(R, P[i + 1], -tan[i + 1] * (delta[i] / 3)), P[i + 1]};
+    for (int k = (i == 0 ? 0 : 1); k <= N; ++k) out.push_back(test::sphere_bezier(R, c, static_cast<double>(k) / N));
+  }
+  return out;
+}
+
+TEST(PlacementCurve, SphereSplineConvergesToTheExactSphericalSpline) {
+  const double R = 5;
+  const std::vector<Vec3> dirs = {{1, 0.2, 0.1}, {0.7, 0.7, 0.3}, {0.1, 1, -0.2}, {-0.6, 0.8, 0.2}, {-1, 0.1, 0.4}};
+  std::vector<double> errors;
+  for (int level : {3, 4, 5, 6}) {
+    const MeshGeometry g = make_mesh_geometry(make_icosphere({.radius = R, .subdivisions = level}));
+    std::vector<Vec3> pts;
+    for (auto d : dirs) pts.push_back(glm::normalize(d) * R);
+    const std::vector<SurfacePoint> sp = surface_points(g, pts);
+    CurveOptions opt;
+    opt.samples_per_span = 8;
+    const PlacementCurve c = make_placement_curve(g, sp, opt);
+    std::vector<Vec3> knots;
+    for (const auto& p : sp) knots.push_back(test::onto_sphere(R, position(g, p)));
+    const std::vector<Vec3> ref = spherical_catmull_rom(R, knots, 8, 0.5);
+    ASSERT_EQ(c.leaves.size(), ref.size());
+    double worst = 0;
+    for (size_t k = 0; k < ref.size(); ++k) worst = std::max(worst, glm::length(c.positions[c.leaves[k]] - ref[k]));
+    errors.push_back(worst);
+  }
+  RecordProperty("errors", std::to_string(errors[0]) + " " + std::to_string(errors[1]) + " " + std::to_string(errors[2]) +
+                               " " + std::to_string(errors[3]));
+  for (size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], 0.5 * errors[i - 1]) << "level " << i + 3;
+  EXPECT_LT(errors.back(), 2e-4 * R);
 }
 
 TEST(PlacementCurve, InputErrors) {

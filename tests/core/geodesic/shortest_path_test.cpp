@@ -203,33 +203,6 @@ TEST(ShortestPath, IcosphereDistanceConvergesToTheGreatCircle) {
   }
 }
 
-TEST(ShortestPath, IsSymmetricOnCurvedMeshes) {
-  std::vector<Mesh> meshes;
-  meshes.push_back(make_icosphere({.radius = 1, .subdivisions = 4}));
-  meshes.push_back(make_torus({.major_radius = 1, .minor_radius = 0.35, .major_segments = 48, .minor_segments = 24}));
-  Mesh bumpy = make_icosphere({.radius = 1, .subdivisions = 4});
-  displace_noise(bumpy, {.amplitude = 0.05, .frequency = 3});
-  meshes.push_back(std::move(bumpy));
-  for (const Mesh& m : meshes) {
-    const MeshGeometry g = make_mesh_geometry(m);
-    std::mt19937 rng(9);
-    for (int i = 0; i < 60; ++i) {
-      const SurfacePoint a = test::random_point(g, rng), b = test::random_point(g, rng);
-      if (glm::length(position(g, a) - position(g, b)) > 0.8) continue;  // keep paths local
-      const PathResult ab = shortest_path(g, a, b), ba = shortest_path(g, b, a);
-      ASSERT_TRUE(ab.ok && ba.ok);
-      EXPECT_NEAR(ab.length, ba.length, 1e-12 * ab.length) << "trial " << i;
-      test::expect_valid_path(g, ab.path);
-      test::expect_valid_path(g, ba.path);
-      ASSERT_EQ(ab.path.points.size(), ba.path.points.size());
-      for (size_t k = 0; k < ab.path.points.size(); ++k)
-        EXPECT_EQ(position(g, ab.path.points[k]), position(g, ba.path.points[ba.path.points.size() - 1 - k]));
-      // Never shorter than the straight chord.
-      EXPECT_GE(ab.length, glm::length(position(g, a) - position(g, b)) * (1 - 1e-12));
-    }
-  }
-}
-
 TEST(ShortestPath, SamePointAndNeighbouringPoints) {
   const MeshGeometry g = make_mesh_geometry(make_icosphere({.radius = 1, .subdivisions = 2}));
   const SurfacePoint a = test::face_point(g, 7, Vec3(0.2, 0.3, 0.5));

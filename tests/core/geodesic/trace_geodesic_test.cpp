@@ -178,7 +178,12 @@ TEST(TraceGeodesic, ZeroLengthAndStepLimit) {
   EXPECT_THROW(trace_geodesic(g, p, {0, 0}, 1.0), AssertionError);
 }
 
-TEST(TraceGeodesic, IcosphereEndPointsConvergeQuadratically) {
+// Straightest geodesics on the icosphere converge to great circles faster than first order.
+// Not quadratically: each row of vertices a trace passes turns it by a defect of order h^2
+// whose sign depends on the side it passes, and these add up over the L/h rows like a random
+// walk; measured, the mean error falls 3.0x to 3.6x per level (order 1.6 to 1.8). A first-
+// order error (a direction or vertex rule off by O(h)) falls 2x per level and fails here.
+TEST(TraceGeodesic, IcosphereEndPointsConvergeFasterThanFirstOrder) {
   // Great circle from a point in the direction d: p cos(L) + d sin(L) on the unit sphere.
   std::vector<double> err;
   for (int level = 2; level <= 6; ++level) {
@@ -200,10 +205,10 @@ TEST(TraceGeodesic, IcosphereEndPointsConvergeQuadratically) {
     }
     err.push_back(sum / dirs);
   }
-  for (size_t i = 1; i < err.size(); ++i) EXPECT_LT(err[i], err[i - 1]) << "level " << i + 2;
-  // Four levels halve h four times: O(h^2) would be 256x. Measured: about 3.3x per level
-  // (straightest geodesics pick up O(h^2) per vertex passage); demand at least 40x.
-  EXPECT_LT(err.back(), err.front() / 40.0) << err.front() << " -> " << err.back();
+  for (size_t i = 1; i < err.size(); ++i)
+    EXPECT_GT(err[i - 1] / err[i], 2.8) << "level " << i + 2 << ": " << err[i - 1] << " -> " << err[i];
+  // Order at least 1.6 over the four halvings: 2^(1.6 * 4) = 84 (measured 115).
+  EXPECT_GT(err.front() / err.back(), 84.0) << err.front() << " -> " << err.back();
 }
 
 }  // namespace
