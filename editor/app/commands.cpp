@@ -20,6 +20,12 @@ ProjectItem default_item(double diagonal) {
   return item;
 }
 
+int normal_mode_choice(OffsetNormals m) {
+  for (size_t i = 0; i < kNormalModeChoices.size(); ++i)
+    if (kNormalModeChoices[i] == m) return static_cast<int>(i);
+  return 0;
+}
+
 ProjectCurvePoint curve_point(const SurfacePoint& p, const Vec3& position) {
   ProjectCurvePoint c;
   c.face = p.face;
@@ -83,6 +89,13 @@ void delete_point(EditorDocument& doc, size_t item, size_t index) {
 void set_closed(EditorDocument& doc, size_t item, bool closed) {
   doc.edit(closed ? "close curve" : "open curve",
            [&](Project& p) { item_at(p, item).closed = closed; });
+}
+
+bool use_largest_valid_offset(EditorDocument& doc, size_t item, const ItemValidity& v) {
+  if (v.state != ItemValidity::State::Invalid || !v.max_valid_offset) return false;
+  const double offset = *v.max_valid_offset;
+  doc.edit("use largest valid offset", [&](Project& p) { item_at(p, item).offset = offset; });
+  return true;
 }
 
 }  // namespace geotext::editor
