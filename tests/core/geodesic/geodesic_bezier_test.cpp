@@ -1,6 +1,7 @@
 #include "core/geodesic/geodesic_bezier.h"
 
 #include "tests/core/geodesic/geodesic_test_util.h"
+#include "tests/support/exact_sphere.h"
 
 namespace geotext {
 namespace {
@@ -60,9 +61,16 @@ TEST(GeodesicBezier, StaysOnACurvedSurfaceAndRejectsBadInput) {
     EXPECT_LT(glm::length(position(g, r.path.points.back()) - position(g, c[2])), 1e-15);
     for (size_t i = 1; i < r.sample_params.size(); ++i) EXPECT_GT(r.sample_params[i], r.sample_params[i - 1]);
   }
+  // The midpoint is the spherical Bezier's (de Casteljau with great circles through the same
+  // control points on the exact sphere) within this level's error; the sphere test in
+  // geodesic_bezier_sphere_test.cpp checks how it converges.
   const GlerpResult mid = eval_geodesic_bezier(g, c, 0.5);
   EXPECT_FALSE(mid.path_failed);
-  EXPECT_NEAR(glm::length(position(g, mid.point)), 1.0, 0.01);
+  std::vector<Vec3> exact;
+  for (const SurfacePoint& p : c) exact.push_back(test::onto_sphere(1.0, position(g, p)));
+  const double err = glm::length(position(g, mid.point) - test::sphere_bezier(1.0, exact, 0.5));
+  RecordProperty("midpoint_error", std::to_string(err));
+  EXPECT_LT(err, 2e-3);
   std::vector<SurfacePoint> one = {c[0]};
   EXPECT_THROW(geodesic_bezier(g, one), InputError);
 }
