@@ -139,7 +139,7 @@ void EditorApp::request_build() {
   requested_revision_ = doc_.revision();
   editor::BuildRequest req;
   req.mesh = mesh_;
-  req.items = buildable_items();
+  req.items = buildable_items(&requested_items_);
   req.options.build_output = false;  // the editor draws base + patch
   req.options.check_output = false;
   req.revision = doc_.revision();
@@ -167,6 +167,7 @@ void EditorApp::take_build() {
   }
   build_error_.clear();
   report_ = std::move(out->result.report);
+  result_items_ = requested_items_;  // take() only delivers the newest request
   have_result_ = true;
   renderer_->set_patch(out->result.patch, mesh_->geometry);
 }
@@ -468,7 +469,7 @@ void EditorApp::frame() {
   ImGui::NewFrame();
   draw_ui();
   timer.lap(frame_record_.ui);
-  if (!browser_.is_open() && !ask_quit_ && !ask_open_ && !recovery_offer_) {
+  if (!browser_.is_open() && !ask_quit_ && !ask_open_ && !recovery_offer_ && !pending_export_) {
     handle_mouse();
     handle_keys();
   }

@@ -18,6 +18,7 @@
 #include "editor/app/build_job.h"
 #include "editor/app/camera.h"
 #include "editor/app/document.h"
+#include "editor/app/export_plan.h"
 #include "editor/app/frame_log.h"
 #include "editor/app/item_preview.h"
 #include "editor/app/live_preview.h"
@@ -90,6 +91,7 @@ class EditorApp {
   void draw_menu();
   void draw_text_panel();
   void draw_item_editor(size_t i);
+  void draw_validity(size_t i);
   void draw_font_combo(ProjectItem& item, bool& changed, bool& activated, bool& deactivated);
   void draw_status_bar();
   void draw_help();
@@ -99,7 +101,9 @@ class EditorApp {
   void open_save_as();  // the file browser for Save project as
   // editor_files.cpp
   void save_to(const std::filesystem::path& path);
+  // Builds the export; an invalid solid waits in pending_export_ for the user's answer.
   void export_to(const std::filesystem::path& path, bool text_only);
+  void write_planned_export(const editor::ExportPlan& plan);
   void screenshot_ui();
   void handle_browser_result(const std::filesystem::path& p);
   void push_recent(const std::filesystem::path& p);
@@ -136,8 +140,10 @@ class EditorApp {
   editor::FrameRecord frame_record_;
   editor::BuildJob job_;
   uint64_t requested_revision_ = ~uint64_t(0);
+  std::vector<size_t> requested_items_;  // document positions of the requested build's items
   bool have_result_ = false;
   Report report_;
+  std::vector<size_t> result_items_;     // ... and of report_'s items
   std::string build_error_;
   double build_wall_ms_ = 0.0;
   bool patch_stale_ = false;
@@ -155,6 +161,7 @@ class EditorApp {
   bool quit_after_save_ = false;
   std::optional<std::filesystem::path> open_after_save_;  // save-as, then open this
   std::optional<std::filesystem::path> ask_open_;          // "unsaved changes" before opening
+  std::optional<editor::ExportPlan> pending_export_;       // "not a valid solid: export anyway?"
 
   bool show_help_ = false, ask_quit_ = false, quit_now_ = false, quit_confirmed_ = false;
   std::optional<editor::Recovery> recovery_offer_;

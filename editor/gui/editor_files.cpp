@@ -7,9 +7,7 @@
 #include <system_error>
 
 #include "core/base/errors.h"
-#include "core/patch/apply_patch.h"
 #include "core/export/save_file_atomic.h"
-#include "core/export/save_mesh.h"
 #include "editor/app/commands.h"
 #include "editor/gui/editor_app.h"
 #include "editor/gui/write_png.h"
@@ -73,25 +71,23 @@ void EditorApp::save_to(const fs::path& path) {
 
 void EditorApp::export_to(const fs::path& path, bool text_only) {
   try {
-    std::vector<ProjectItem> items = buildable_items();
-    if (text_only)
-      for (auto& it : items) {
-        it.text_only = true;
-        if (it.offset == 0) it.offset = 0.1 * it.size;  // a solid needs a thickness
-      }
-    SaveOptions so;
-    if (items.empty()) {
-      if (text_only) throw InputError("there is no text to export: click a curve first");
-      save_mesh(path, mesh_->mesh, so);
-    } else {
-      PipelineOptions po;
-      po.check_output = false;
-      FontCache fonts;
-      PipelineResult r = run_pipeline(*mesh_, items, fonts, po);
-      so.text_faces = r.output_text_faces;
-      save_mesh(path, r.output, so);
+    FontCache fonts;
+    editor::ExportPlan plan = editor::make_export_plan(*mesh_, buildable_items(), text_only, path, fonts);
+    if (!plan.valid_solid) {
+      // Nothing invalid is written without the user's word (the CLI's --allow-intersections).
+      pending_export_ = std::move(plan);
+      return;
     }
-    message("exported " + path.string());
+    write_planned_export(plan);
+  } catch (const InputError& e) {
+    message(e.what(), true);
+  }
+}
+
+void EditorApp::write_planned_export(const editor::ExportPlan& plan) {
+  try {
+    editor::write_export(*mesh_, plan);
+    message("exported " + plan.path.string() + (plan.valid_solid ? "" : " (not a valid solid)"));
   } catch (const InputError& e) {
     message(e.what(), true);
   }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "core/base/errors.h"
 #include "core/layout/layout_text.h"
@@ -296,9 +297,21 @@ void EditorApp::draw_item_editor(size_t i) {
   ImGui::DragScalar("Depth range", ImGuiDataType_Double, &range, float(diag * 1e-4), &rmin, &rmax,
                     "+-%.4g");
   e.after_widget(ImGui::Checkbox("Text only", &item.text_only));
-  int nm = static_cast<int>(item.normal_mode);
-  e.after_widget(ImGui::Combo("Normals", &nm, "vertex\0glyph average\0"));
-  item.normal_mode = static_cast<OffsetNormals>(nm);
+  // Through kNormalModeChoices, never a cast: the combo lists the default first, while
+  // OffsetNormals keeps its order (Vertex, GlyphAverage, Smooth) for the project files.
+  int nm = editor::normal_mode_choice(item.normal_mode);
+  e.after_widget(ImGui::Combo(
+      "Normals", &nm,
+      +[](void*, int k, const char** out) {
+        *out = to_string(editor::kNormalModeChoices[static_cast<size_t>(k)]);
+        return true;
+      },
+      nullptr, static_cast<int>(editor::kNormalModeChoices.size())));
+  item.normal_mode = editor::kNormalModeChoices[static_cast<size_t>(nm)];
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("offset direction: smooth = normals smoothed over 2 x the offset (falls "
+                      "back wider, then to average, where that intersects); vertex = the "
+                      "surface's own normals; average = one normal per glyph piece (the paper)");
   ImGui::PopItemWidth();
 
   if (e.activated) doc_.begin_gesture("edit text item");
@@ -323,6 +336,37 @@ void EditorApp::draw_item_editor(size_t i) {
     for (const auto& s : previews_[i].text.missing) m += s + " ";
     ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "missing glyphs: %s", m.c_str());
   }
+  draw_validity(i);
+}
+
+// The exact check of the last build (the red faces in the view): valid, or why not and
+// the largest valid offset of the same sign, one click away.
+void EditorApp::draw_validity(size_t i) {
+  if (!have_result_) return;
+  const editor::ItemValidity v = editor::item_validity(report_, result_items_, i);
+  if (v.state == editor::ItemValidity::State::Unchecked) return;
+  if (v.state == editor::ItemValidity::State::Valid) {
+    ImGui::TextDisabled("valid solid (exact check)");
+    return;
+  }
+  // The action first, the long sentence after it, so the button keeps its place.
+  ImGui::TextColored(ImVec4(1, 0.3f, 0.25f, 1), "Not a valid solid (red faces)");
+  if (v.max_valid_offset) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.4g", *v.max_valid_offset);
+    ImGui::Text("Largest valid offset: %s", value);
+    ImGui::SameLine();
+    // While a build runs the value belongs to the inputs before the last edit.
+    ImGui::BeginDisabled(job_.busy() || patch_stale_);
+    const std::string use = std::string("Use ") + value;
+    if (ImGui::Button(use.c_str())) editor::use_largest_valid_offset(doc_, i, v);
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+      ImGui::SetTooltip("sets the offset to %.6g (one undo step)", *v.max_valid_offset);
+  }
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.6f, 0.5f, 1));
+  ImGui::TextWrapped("%s", v.reason.c_str());
+  ImGui::PopStyleColor();
 }
 
 void EditorApp::draw_status_bar() {
@@ -359,6 +403,11 @@ void EditorApp::draw_status_bar() {
           for (const auto& w : p.text.warnings) ImGui::TextUnformatted(w.c_str());
       ImGui::EndTooltip();
     }
+  }
+  if (have_result_ && !job_.busy() && !patch_stale_ && !report_.valid_solid) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(1, 0.3f, 0.25f, 1), "| not a valid solid (red faces)");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", report_.invalid_reason.c_str());
   }
   if (!build_error_.empty()) {
     ImGui::SameLine();
@@ -468,6 +517,33 @@ void EditorApp::draw_modals() {
       }
     } else if (choice == UnsavedChoice::Discard) {
       open_async(target);
+    }
+    ImGui::EndPopup();
+  }
+  if (pending_export_) {
+    ImGui::OpenPopup("Not a valid solid");
+    // Anchored at its bottom edge, so the buttons stay in one place however long the reason.
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + vp->Size.x * 0.5f, vp->Pos.y + vp->Size.y * 0.5f + 80),
+                            ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  }
+  if (ImGui::BeginPopupModal("Not a valid solid", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    // An auto-resized window has no width to wrap at, so the text sets one.
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 34);
+    ImGui::TextWrapped("The result is not a valid solid: %s. Export anyway?",
+                       pending_export_ ? pending_export_->invalid_reason.c_str() : "");
+    ImGui::PopTextWrapPos();
+    ImGui::TextDisabled("(red faces in the view; the text panel offers the largest valid offset)");
+    if (ImGui::Button("Export anyway")) {
+      if (pending_export_) write_planned_export(*pending_export_);
+      pending_export_.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || key_pressed(GLFW_KEY_ESCAPE)) {
+      if (pending_export_) message("export cancelled: " + pending_export_->path.string() + " not written");
+      pending_export_.reset();
+      ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();
   }

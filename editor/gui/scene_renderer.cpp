@@ -2,6 +2,8 @@
 
 #include <cstdint>
 
+#include "editor/app/patch_draw_order.h"
+
 namespace geotext::gui {
 namespace {
 
@@ -70,7 +72,7 @@ void SceneRenderer::set_mesh(const MeshGeometry& geom) {
 
 void SceneRenderer::clear_patch() {
   have_patch_ = false;
-  patch_text_verts_ = patch_base_verts_ = 0;
+  patch_red_verts_ = patch_text_verts_ = patch_base_verts_ = 0;
   range_counts_.clear();
   range_offsets_.clear();
 }
@@ -80,23 +82,20 @@ void SceneRenderer::set_patch(const TextPatch& patch, const MeshGeometry& geom) 
     return v < patch.base_vertex_count ? geom.positions[v]
                                        : patch.vertices[v - patch.base_vertex_count];
   };
-  // Unindexed triangles, text faces first so the two colours are two draw calls. The
-  // normals (core/patch/text_patch.h) make the surface around the text and the text tops
-  // shade smoothly, exactly like the base, with a crease at the walls, which carry their
-  // face normal.
+  // Unindexed triangles grouped by colour (intersecting, text, surface), so the colours are
+  // three draw calls. The normals (core/patch/text_patch.h) make the surface around the
+  // text and the text tops shade smoothly, exactly like the base, with a crease at the
+  // walls, which carry their face normal.
   const std::vector<Vec3> normals = patch_corner_normals(patch, geom.positions, geom.vertex_normals);
+  const editor::PatchDrawOrder order = editor::patch_draw_order(patch);
   std::vector<MeshVertex> verts;
   verts.reserve(patch.faces.size() * 3);
-  patch_text_verts_ = 0;  // a new patch replaces the last one without clear_patch()
-  for (int pass = 1; pass >= 0; --pass)
-    for (size_t f = 0; f < patch.faces.size(); ++f) {
-      bool is_text = f < patch.face_is_text.size() && patch.face_is_text[f];
-      if (static_cast<int>(is_text) != pass) continue;
-      for (int k = 0; k < 3; ++k)
-        verts.push_back({glm::vec3(pos(patch.faces[f][k])), glm::vec3(normals[3 * f + k])});
-      if (pass == 1) patch_text_verts_ += 3;
-    }
-  patch_base_verts_ = static_cast<GLsizei>(verts.size()) - patch_text_verts_;
+  for (int f : order.faces)
+    for (int k = 0; k < 3; ++k)
+      verts.push_back({glm::vec3(pos(patch.faces[f][k])), glm::vec3(normals[3 * f + k])});
+  patch_red_verts_ = 3 * order.count[static_cast<size_t>(editor::PatchColor::Intersecting)];
+  patch_text_verts_ = 3 * order.count[static_cast<size_t>(editor::PatchColor::Text)];
+  patch_base_verts_ = 3 * order.count[static_cast<size_t>(editor::PatchColor::Surface)];
   glBindVertexArray(patch_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, patch_vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(MeshVertex)),
@@ -163,10 +162,13 @@ void SceneRenderer::draw(const editor::Camera& cam, int width, int height,
   if (patch_on) {
     mesh_prog_.set("u_flat", s.flat ? 1 : 0);  // walls carry face normals, so smooth is right
     glBindVertexArray(patch_vao_);
+    mesh_prog_.set("u_color", s.intersect_color);
+    if (patch_red_verts_) glDrawArrays(GL_TRIANGLES, 0, patch_red_verts_);
     mesh_prog_.set("u_color", s.text_color);
-    if (patch_text_verts_) glDrawArrays(GL_TRIANGLES, 0, patch_text_verts_);
+    if (patch_text_verts_) glDrawArrays(GL_TRIANGLES, patch_red_verts_, patch_text_verts_);
     mesh_prog_.set("u_color", s.base_color);
-    if (patch_base_verts_) glDrawArrays(GL_TRIANGLES, patch_text_verts_, patch_base_verts_);
+    if (patch_base_verts_)
+      glDrawArrays(GL_TRIANGLES, patch_red_verts_ + patch_text_verts_, patch_base_verts_);
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
   if (s.wireframe && base_faces_ > 0) {
@@ -176,7 +178,7 @@ void SceneRenderer::draw(const editor::Camera& cam, int width, int height,
     draw_base(patch_on);
     if (patch_on) {
       glBindVertexArray(patch_vao_);
-      glDrawArrays(GL_TRIANGLES, 0, patch_text_verts_ + patch_base_verts_);
+      glDrawArrays(GL_TRIANGLES, 0, patch_red_verts_ + patch_text_verts_ + patch_base_verts_);
     }
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
   }

@@ -1,5 +1,6 @@
 // Draws the scene: the base mesh minus the faces the text patch replaces, the patch (text
-// faces in their own colour), a wireframe overlay, and the overlay lines and points
+// faces in their own colour, faces of the exact check's intersecting pairs in red:
+// editor/app/patch_draw_order.h), a wireframe overlay, and the overlay lines and points
 // (curve, outlines, boxes, control points). Uploading a new patch costs the patch's size:
 // the base stays on the GPU and is drawn as the index ranges between replaced faces.
 #pragma once
@@ -24,6 +25,7 @@ struct RenderSettings {
   glm::vec4 background{0.17f, 0.18f, 0.2f, 1.0f};
   glm::vec4 base_color{0.72f, 0.74f, 0.78f, 1.0f};
   glm::vec4 text_color{0.95f, 0.52f, 0.12f, 1.0f};
+  glm::vec4 intersect_color{0.9f, 0.06f, 0.06f, 1.0f};  // faces where the solid intersects
 };
 
 // Overlay geometry for one frame, in world coordinates.
@@ -65,7 +67,8 @@ class SceneRenderer {
   GLuint base_vao_ = 0, base_vbo_ = 0, base_ibo_ = 0;
   GLsizei base_faces_ = 0;
   GLuint patch_vao_ = 0, patch_vbo_ = 0;
-  GLsizei patch_text_verts_ = 0, patch_base_verts_ = 0;  // text faces first, then the rest
+  // Intersecting faces first, then the other text faces, then the rest (patch_draw_order).
+  GLsizei patch_red_verts_ = 0, patch_text_verts_ = 0, patch_base_verts_ = 0;
   bool patch_text_only_ = false, have_patch_ = false;
   std::vector<GLsizei> range_counts_;    // base index ranges between replaced faces
   std::vector<const void*> range_offsets_;
