@@ -84,6 +84,11 @@ if(GEOTEXT_BUILD_EDITOR)
   add_test(NAME gui.file_dialog
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/file_dialog_test.sh $<TARGET_FILE:geotext>)
   set_tests_properties(gui.drop gui.file_dialog PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+  # The exact validity check in the editor: red faces, "Use" the largest valid offset,
+  # undo, and the question before exporting an invalid solid.
+  add_test(NAME gui.validity
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/validity_test.sh $<TARGET_FILE:geotext>)
+  set_tests_properties(gui.validity PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
 if(GEOTEXT_BUILD_BENCH)

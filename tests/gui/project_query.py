@@ -8,6 +8,7 @@
 #   project_query.py FILE same-curve CURVE.json       the points are those of CURVE.json
 #   project_query.py FILE check-item TEXT FONT        one item, with that text and font
 #   project_query.py FILE offset-positive             item 1 is embossed (offset > 0)
+#   project_query.py FILE offset-in LO HI             item 1's offset is in [LO, HI]
 #   project_query.py FILE reopened PROJECT TEXT N     a recovery file of PROJECT whose one
 #                                                     item reads TEXT on an N-point curve
 #   project_query.py FILE mesh NAME                   the project's mesh file is named NAME
@@ -59,6 +60,8 @@ def main(argv):
             first.get("font") == args[1] else 1
     if cmd == "offset-positive":
         return 0 if first.get("offset", 0) > 0 else 1
+    if cmd == "offset-in":
+        return 0 if float(args[0]) <= first.get("offset", math.nan) <= float(args[1]) else 1
     if cmd == "reopened":
         rec = doc.get("geotext_recovery", {})
         same = os.path.realpath(rec.get("project_file", "")) == os.path.realpath(args[0])

@@ -13,6 +13,9 @@
 #                                      slow frames must not type twice)
 #   xhelper.py settle X Y W H S        waits (up to S seconds) until the rectangle has not
 #                                      changed for 1.5 s and prints a hash of it
+#   xhelper.py red PNG [X Y W H]       prints how many pixels of the PNG (or of a rectangle
+#                                      of it) are red: the viewer's colour for faces where
+#                                      the solid intersects (not the orange text, not grey)
 #   xhelper.py drop WINDOW X Y FILE    drags FILE (as a file:// text/uri-list) onto the X
 #                                      window WINDOW at root position X,Y through the XDND
 #                                      protocol, as a file manager does; exit 1 when the
@@ -57,6 +60,61 @@ def shot(d, out, rect=None):
     g = d.screen().root.get_geometry()
     x, y, w, h = rect or (0, 0, g.width, g.height)
     write_png(out, w, h, grab(d, x, y, w, h))
+
+
+def read_png(path):
+    """(width, height, rows of RGB bytes) of an 8-bit, non-interlaced RGB or RGBA PNG, as
+    the editor's F12 screenshots (stb_image_write) and write_png above make them."""
+    with open(path, "rb") as f:
+        data = f.read()
+    if data[:8] != b"\x89PNG\r\n\x1a\n":
+        sys.exit("%s is not a PNG" % path)
+    pos, idat = 8, b""
+    while pos < len(data):
+        n, tag = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + n]
+        if tag == b"IHDR":
+            w, h, depth, ctype, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            if depth != 8 or ctype not in (2, 6) or interlace:
+                sys.exit("%s: only 8-bit RGB/RGBA non-interlaced PNGs are read" % path)
+        elif tag == b"IDAT":
+            idat += body
+        pos += 12 + n
+    bpp = 3 if ctype == 2 else 4
+    raw, stride, rows, prev = zlib.decompress(idat), w * bpp, [], bytearray(w * bpp)
+    for j in range(h):
+        ftype, line = raw[j * (stride + 1)], bytearray(raw[j * (stride + 1) + 1:(j + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if ftype == 1:
+                line[i] = (line[i] + a) & 255
+            elif ftype == 2:
+                line[i] = (line[i] + b) & 255
+            elif ftype == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif ftype == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        prev = line
+        rgb = bytearray(w * 3)
+        for k in range(3):
+            rgb[k::3] = line[k::bpp]
+        rows.append(bytes(rgb))
+    return w, h, rows
+
+
+def count_red(rows, x, y, w, h):
+    """Pixels that are clearly red: the intersection colour (0.9, 0.06, 0.06) shaded, with
+    its highlight; the text's orange keeps g / r above 0.5 and grey has r close to g."""
+    n = 0
+    for row in rows[y:y + h]:
+        px = row[3 * x:3 * (x + w)]
+        for r, g, b in zip(px[0::3], px[1::3], px[2::3]):
+            if r >= 90 and g * 100 < 42 * r and b * 100 < 42 * r:
+                n += 1
+    return n
 
 
 def wait_change(d, x, y, w, h, seconds):
@@ -167,8 +225,13 @@ def drop(d, target_id, x, y, path):
 
 
 def main(argv):
-    d = display.Display()
     cmd = argv[1] if len(argv) > 1 else ""
+    if cmd == "red" and len(argv) in (3, 7):  # a file: no display needed
+        w, h, rows = read_png(argv[2])
+        rect = tuple(map(int, argv[3:7])) if len(argv) == 7 else (0, 0, w, h)
+        print(count_red(rows, *rect))
+        return 0
+    d = display.Display()
     if cmd == "shot" and len(argv) in (3, 7):
         shot(d, argv[2], tuple(map(int, argv[3:7])) if len(argv) == 7 else None)
         return 0
