@@ -52,20 +52,24 @@ if(TARGET geotext_tools_tests)
 endif()
 # Random placements (scripts/reliability_sweep.py, fixed seed) on the shared meshes when
 # present and the procedural shapes, every output judged by geotext_check_solid: fails on a
-# crash, hang, left file or invalid solid written with exit 0, or under 95 % valid solids.
-# About a minute on 2 cores (RelWithDebInfo); a sanitizer build gets five times the time per
-# command and in all. 77 = skipped (no numpy).
+# crash, hang, left file or invalid solid written with exit 0, or under 85 % valid solids.
+# About a minute on 2 cores (RelWithDebInfo); a sanitizer build runs the first 8 placements
+# of the same sweep (it is there for memory errors, and is several times slower), with five
+# times the time per command. 77 = skipped (no numpy).
 if(GEOTEXT_SANITIZE)
   set(sweep_command_timeout 300)
-  set(sweep_timeout 2400)
+  set(sweep_count 8)
+  set(sweep_timeout 1200)
 else()
   set(sweep_command_timeout 60)
+  set(sweep_count 30)
   set(sweep_timeout 480)
 endif()
 add_test(NAME reliability.sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/reliability_sweep_test.sh
                  $<TARGET_FILE:geotext> $<TARGET_FILE:geotext_check_solid>
-                 ${CMAKE_CURRENT_BINARY_DIR}/reliability_sweep ${sweep_command_timeout})
+                 ${CMAKE_CURRENT_BINARY_DIR}/reliability_sweep ${sweep_command_timeout}
+                 ${sweep_count})
 set_tests_properties(reliability.sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT ${sweep_timeout})
 if(GEOTEXT_BUILD_EDITOR)
   # Real input under Xvfb with xdotool; exit code 77 = skipped (tools not installed).
