@@ -211,6 +211,11 @@ Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Pre
       auto it = smooth.find(b);
       return it != smooth.end() ? it->second : geom.vertex_normals[b];
     });
+  // A radius larger than the part (a thin plate, a small box) averages normals from all its
+  // sides and can point anywhere: an offset more than 60 degrees off the surface normal is
+  // no emboss or engraving, so there the surface normal is kept.
+  for (size_t v = 0; v < dir.at_vertex.size(); ++v)
+    if (glm::dot(dir.at_vertex[v], p.surface[v]) < 0.5) dir.at_vertex[v] = p.surface[v];
   relax_folds(p, dir, d);
   return dir;
 }

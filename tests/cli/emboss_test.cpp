@@ -135,7 +135,7 @@ TEST(Emboss, HelpDescribesEveryOption) {
   for (const char* opt : {"--mesh", "--text", "--curve", "--font", "--size", "--fit", "--mapping",
                           "--offset", "--text-only", "--start", "--align", "--spacing",
                           "--samples", "--normal-mode", "--closed", "--out", "--outlines",
-                          "--report", "--save-project"})
+                          "--report", "--save-project", "--allow-intersections"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
@@ -232,12 +232,49 @@ TEST(EmbossBadInput, OptionMistakes) {
   expect_refused(box, base + " --size 1 --fit", "either --size or --fit");
   expect_refused(box, base + " --fit", "--fit needs an explicit --offset");
   expect_refused(box, base + " --mapping wavy", "mapping must be 'static' or 'dynamic'");
-  expect_refused(box, base + " --normal-mode face", "normal mode must be 'vertex' or 'average'");
+  expect_refused(box, base + " --normal-mode face", "normal mode must be 'smooth', 'vertex' or 'average'");
   expect_refused(box, "--mesh " + box.q("box.ply") + " --text L --curve '0,0,0.5'",
                  "at least two points");
   expect_refused(box, "--mesh " + box.q("nothing.ply") + " --text L " + kCurve, "nothing.ply");
   expect_refused(box, base + " --size 0.8 --text-only --offset 0 --out " + box.q("t.stl"),
                  "offset");
+}
+
+// An engraving deeper than the box is thick (1) pierces its bottom: refused with the glyph,
+// what it meets and the largest valid depth (which must lie between 0 and the thickness),
+// nothing written; --allow-intersections writes it with the warning and says so.
+TEST(Emboss, InvalidSolidIsRefusedUnlessAllowed) {
+  BoxDir box;
+  const std::string base = "emboss --mesh " + box.q("box.ply") + " --text L " + kCurve +
+                           " --size 1.2 --offset -1.5";
+  auto r = run_geotext(base + " --out " + box.q("out.ply") + " --report " + box.q("r.json"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("'L' (glyph 0) meets the far side of a thin part"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the largest engrave offset valid there is -"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--allow-intersections"), std::string::npos) << r.err;
+  EXPECT_TRUE(box.outputs().empty()) << *box.outputs().begin();
+
+  r = run_geotext(base + " --allow-intersections --out " + box.q("out.ply") + " --report " +
+                  box.q("r.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("SELF-INTERSECTING"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("warning: items[0]: the engraved text is not a valid solid"), std::string::npos) << r.err;
+  const auto rep = read_json(box.dir / "r.json");
+  const auto& item = rep["items"][0];
+  EXPECT_FALSE(rep["valid_solid"].get<bool>());
+  EXPECT_FALSE(item["valid_solid"].get<bool>());
+  EXPECT_GT(item["self_intersection_pairs"].get<int>(), 0);
+  const double best = item["max_valid_offset"].get<double>();
+  EXPECT_LT(best, 0.0);
+  EXPECT_GT(best, -1.5);
+  EXPECT_FALSE(item["collisions"].empty());
+
+  // Just above the largest valid depth the same text is a valid solid.
+  r = run_geotext("emboss --mesh " + box.q("box.ply") + " --text L " + kCurve + " --size 1.2 --offset " +
+                  std::to_string(0.99 * best) + " --out " + box.q("ok.ply") + " --report " + box.q("ok.json"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("no self-intersection (exact check)"), std::string::npos) << r.out;
+  EXPECT_TRUE(read_json(box.dir / "ok.json")["items"][0]["valid_solid"].get<bool>());
 }
 
 }  // namespace
