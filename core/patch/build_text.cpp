@@ -34,6 +34,12 @@ struct UnionFind {
   void unite(int a, int b) { parent[find(a)] = find(b); }
 };
 
+// True when triangle (q0, q1, q2), a copy of (p0, p1, p2), faces the other way (or collapsed).
+bool turned_over(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& q0, const Vec3& q1,
+                 const Vec3& q2) {
+  return glm::dot(glm::cross(p1 - p0, p2 - p0), glm::cross(q1 - q0, q2 - q0)) <= 0;
+}
+
 // A region vertex's value interpolated from per-base-vertex values (`at(v)`), normalised.
 template <class At>
 Vec3 interpolate_normal(const Mesh& mesh, const MeshGeometry& geom, const CutVertex& v, At at) {
@@ -169,8 +175,7 @@ void relax_folds(const Prepared& p, Directions& dir, double d) {
       if (!region.inside[i]) continue;
       const auto& t = region.triangles[i];
       auto q = [&](int k) { return pos(t[k]) + d * dir.at_vertex[t[k]]; };
-      const Vec3 n0 = glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0]));
-      if (glm::dot(n0, glm::cross(q(1) - q(0), q(2) - q(0))) > 0) continue;
+      if (!turned_over(pos(t[0]), pos(t[1]), pos(t[2]), q(0), q(1), q(2))) continue;
       const Vec3 sum = dir.at_vertex[t[0]] + dir.at_vertex[t[1]] + dir.at_vertex[t[2]];
       if (!(glm::length(sum) > 0)) continue;
       const Vec3 mean = glm::normalize(sum);
@@ -308,8 +313,7 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
     // A face whose offset copy turned over relative to its source: |d| beyond the radius of
     // curvature of the direction field there.
     auto q = [&](int k) { return patch.vertices[top[k] - nb]; };
-    const Vec3 n0 = glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0]));
-    if (glm::dot(n0, glm::cross(q(1) - q(0), q(2) - q(0))) <= 0)
+    if (turned_over(pos(t[0]), pos(t[1]), pos(t[2]), q(0), q(1), q(2)))
       ++out.folded_by_glyph[p.glyph[i]], ++out.folded_faces;
     if (!text_only) {
       add_face(top[0], top[1], top[2], PatchFaceKind::Top, p.glyph[i]);
