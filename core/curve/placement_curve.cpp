@@ -50,11 +50,21 @@ Vec2 unflatten(const TangentChart& c, Vec2 v) {
   return {len * std::cos(a), len * std::sin(a)};
 }
 
-// End of the straightest geodesic from p along tangent vector v (p.face frame).
-SurfacePoint exp_map(const MeshGeometry& geom, const SurfacePoint& p, Vec2 v) {
+// End of the straightest geodesic from p along tangent vector v (p.face frame). A trace
+// that stops early is said in `warning` (empty when it went the whole way).
+SurfacePoint exp_map(const MeshGeometry& geom, const SurfacePoint& p, Vec2 v, std::string& warning) {
+  warning.clear();
   const double len = glm::length(v);
   if (len <= 0.0) return p;
-  return trace_geodesic(geom, p, v / len, len).end;
+  const TraceResult t = trace_geodesic(geom, p, v / len, len);
+  if (t.remaining_length > 1e-9 * len) {
+    const char* why = t.hit_boundary        ? "reaches the mesh boundary"
+                      : t.hit_degenerate_face ? "stops on a zero-area face"
+                                              : "stops after too many faces";
+    const long percent = std::lround(100 * t.length_traced / len);
+    warning = why + std::string(" after ") + std::to_string(percent) + " %";
+  }
+  return t.end;
 }
 
 // Signed turning angle at path point k between segment (k-1, k) and (k, k+1), positive
@@ -189,8 +199,18 @@ PlacementCurve make_placement_curve(const MeshGeometry& geom, const std::vector<
       span.sample_indices = {0, static_cast<int>(span.path.points.size()) - 1};
     } else {
       const TangentChart ci = tangent_chart(geom, P[i]), cj = tangent_chart(geom, P[j]);
-      const SurfacePoint b1 = exp_map(geom, P[i], unflatten(ci, tangent[i] * (delta[i] / 3)));
-      const SurfacePoint b2 = exp_map(geom, P[j], unflatten(cj, -tangent[j] * (delta[i] / 3)));
+      std::string w1, w2;
+      const SurfacePoint b1 = exp_map(geom, P[i], unflatten(ci, tangent[i] * (delta[i] / 3)), w1);
+      const SurfacePoint b2 = exp_map(geom, P[j], unflatten(cj, -tangent[j] * (delta[i] / 3)), w2);
+      auto say = [&](const std::string& w, int at) {
+        if (w.empty()) return;
+        c.warnings.push_back("the curve's tangent at point " + std::to_string(at) + " (span " +
+                             std::to_string(i) + " to " + std::to_string(j) + ") " + w +
+                             " of its length, so the curve leaves that point less steeply than a "
+                             "smooth spline would; move the point away from the edge of the mesh");
+      };
+      say(w1, i);
+      say(w2, j);
       const SurfacePoint ctrl[4] = {P[i], b1, b2, P[j]};
       span = geodesic_bezier(geom, ctrl, bo);
       if (!span.ok)

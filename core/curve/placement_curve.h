@@ -6,6 +6,7 @@
 // spline is C1 at the joints. Sampled as a SurfacePath with cumulative arc length.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "core/geodesic/geodesic_bezier.h"
@@ -31,6 +32,10 @@ struct PlacementCurve {
   std::vector<double> leaf_s;        // arc length of each leaf
   std::vector<double> leaf_kappa;    // geodesic curvature at each leaf (1/mesh units, + turns toward N)
   double length = 0.0;               // total arc length
+  // Where a span is not the spline asked for, in words: an inner Bézier control point whose
+  // straightest geodesic (the exponential map of ±T·Δ/3) stops at the mesh boundary or on
+  // a face it cannot cross ends there, so that span leaves its point with a shorter tangent.
+  std::vector<std::string> warnings;
   int segment_count() const {        // segments i -> i+1 of the sampled path
     const int n = static_cast<int>(path.points.size());
     return closed ? n : n - 1;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <numeric>
 #include <set>
@@ -39,6 +40,47 @@ struct UnionFind {
 };
 
 }  // namespace
+
+// Pieces of T_F (connected across interior edges) thinner than min_width on average leave
+// T_F (LabelOptions::min_piece_width), each named in a warning.
+void drop_slivers(TextRegion& out, const std::unordered_map<uint64_t, int>& region_tri,
+                  const std::vector<const MappedContour*>& contours,
+                  const std::unordered_map<uint64_t, int>& contour_on, double min_width) {
+  const int R = static_cast<int>(out.triangles.size());
+  auto pos = [&](int v) { return out.vertices[v].position; };
+  std::vector<uint8_t> seen(R, 0);
+  for (int s = 0; s < R; ++s) {
+    if (!out.inside[s] || seen[s]) continue;
+    std::vector<int> piece{s};
+    seen[s] = 1;
+    double area = 0, perimeter = 0;
+    int contour = -1;
+    for (size_t q = 0; q < piece.size(); ++q) {
+      const auto& t = out.triangles[piece[q]];
+      area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
+      for (int k = 0; k < 3; ++k) {
+        const int u = t[k], v = t[(k + 1) % 3];
+        auto it = region_tri.find(key(v, u));
+        if (it != region_tri.end() && out.inside[it->second]) {
+          if (!seen[it->second]) seen[it->second] = 1, piece.push_back(it->second);
+          continue;
+        }
+        perimeter += glm::length(pos(v) - pos(u));
+        auto c = contour_on.find(key(std::min(u, v), std::max(u, v)));
+        if (contour < 0 && c != contour_on.end()) contour = c->second;
+      }
+    }
+    if (!(perimeter > 0) || 2 * area / perimeter >= min_width) continue;
+    for (int i : piece) out.inside[i] = 0;
+    char width[32];
+    std::snprintf(width, sizeof width, "%.3g", 2 * area / perimeter);
+    out.warnings.push_back(
+        "cutting: a sliver of text " + std::string(width) + " wide" +
+        (contour >= 0 ? " in glyph " + std::to_string(contours[contour]->glyph) : std::string()) +
+        ", where an outline crosses itself or runs along another, was left out: no solid that "
+        "thin can be built");
+  }
+}
 
 TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
                          const std::vector<const MappedContour*>& contours,
@@ -312,15 +354,15 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   std::sort(out.replaced_faces.begin(), out.replaced_faces.end());
   const int R = static_cast<int>(out.triangles.size());
   out.inside.resize(R);
-  for (int i = 0; i < R; ++i) {
-    out.inside[i] = out.winding[i] != 0;
-    out.text_triangle_count += out.inside[i];
-  }
+  for (int i = 0; i < R; ++i) out.inside[i] = out.winding[i] != 0;
 
-  // Boundary of T_F and V_pair.
   std::unordered_map<uint64_t, int> region_tri;
   for (int i = 0; i < R; ++i)
     for (int k = 0; k < 3; ++k) region_tri[key(out.triangles[i][k], out.triangles[i][(k + 1) % 3])] = i;
+  if (opt.min_piece_width > 0) drop_slivers(out, region_tri, contours, contour_on, opt.min_piece_width);
+  for (int i = 0; i < R; ++i) out.text_triangle_count += out.inside[i];
+
+  // Boundary of T_F and V_pair.
   std::vector<int> comp_contour(R, -1);
   std::set<int> vpair;
   for (int i = 0; i < R; ++i) {

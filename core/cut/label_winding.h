@@ -18,6 +18,12 @@ struct LabelOptions {
   // A region of untouched faces whose area exceeds this factor times sum(L_i^2) / (4 pi)
   // over the contour lengths L_i cannot be enclosed by them: it is taken as the outside.
   double outside_area_factor = 2.0;
+  // A connected piece of T_F whose mean width (twice its area over its perimeter) is below
+  // this is no text: it is the sliver between two outline pieces that cross or run within
+  // rounding of each other (a mapped outline's tiny twist). Its two sides would make walls
+  // back to back, which no offset can keep apart, so it is left outside, with a warning.
+  // Mesh units; 0 keeps every piece.
+  double min_piece_width = 0.0;
 };
 
 // The text region: the overlay triangles plus the untouched faces the contours enclose.

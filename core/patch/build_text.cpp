@@ -428,7 +428,9 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   // 2. Label.
   throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
-  TextRegion region = label_winding(mesh, overlay, contours, opt.label);
+  LabelOptions label = opt.label;
+  if (text) label.min_piece_width = std::max(label.min_piece_width, opt.min_piece_width_em * text->scale);
+  TextRegion region = label_winding(mesh, overlay, contours, label);
   rep.ms_label = ms_since(t0);
   rep.winding_consistent = region.winding_consistent;
   rep.text_faces = region.text_triangle_count;

@@ -48,6 +48,10 @@ struct BuildOptions {
   double smooth_radius = 2.0;  // Smooth: the smoothing radius, times |offset|
   CutOptions cut;
   LabelOptions label;
+  // With the MappedText given, label.min_piece_width is at least this times its em size
+  // (MappedText::scale): a piece of text a thousandth of the letter height wide is no
+  // feature of any font, only the sliver of an outline that crosses itself.
+  double min_piece_width_em = 1e-3;
   // Ray queries on the base mesh for the thickness check of engravings; without one the
   // check is skipped (BuildReport::thickness_checked = false).
   const SurfaceQuery* query = nullptr;

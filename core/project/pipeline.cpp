@@ -145,6 +145,7 @@ ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
                               s.distance, s.resnapped, s.reason});
   }
   r.warnings = snapped.warnings;
+  r.warnings.insert(r.warnings.end(), curve.warnings.begin(), curve.warnings.end());
   r.warnings.insert(r.warnings.end(), text.warnings.begin(), text.warnings.end());
   return r;
 }

@@ -42,8 +42,11 @@ int run_curve(Args& args) {
   opt.closed = closed;
   opt.samples_per_span = samples;
   const PlacementCurve curve = make_placement_curve(geom, pts, opt);
+  std::vector<std::string> warnings = snapped.warnings;
+  warnings.insert(warnings.end(), curve.warnings.begin(), curve.warnings.end());
 
   if (!as_json) {
+    for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     std::printf("curve through %zu points%s: length %.9g, %zu samples\n", pts.size(), closed ? " (closed)" : "",
                 curve.length, curve.path.points.size());
     for (size_t i = 0; i < snapped.points.size(); ++i)
@@ -80,7 +83,7 @@ int run_curve(Args& args) {
                               {"bary", v3(p.bary)}, {"T", v3(f.T)}, {"N", v3(f.N)}, {"n", v3(f.n)},
                               {"kappa_g", f.kappa_g}, {"bezier_sample", static_cast<bool>(leaf[i])}});
   }
-  out["warnings"] = snapped.warnings;
+  out["warnings"] = warnings;
   std::printf("%s\n", out.dump(2).c_str());
   return 0;
 }

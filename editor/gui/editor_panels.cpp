@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "core/base/errors.h"
 #include "core/layout/layout_text.h"
@@ -389,18 +391,23 @@ void EditorApp::draw_status_bar() {
                 t.outline_mapping_ms, t.curve_generation_ms, t.self_intersection_ms,
                 t.collision_ms, t.text_generation_ms, t.total_ms);
   }
-  size_t warnings = have_result_ ? report_.warnings.size() : 0;
-  for (const auto& p : previews_) warnings += p.text.warnings.size();
-  if (warnings) {
+  // The build's report holds the curve's and the layout's warnings too; before a build the
+  // preview's are shown.
+  std::vector<const std::string*> warnings;
+  if (have_result_) {
+    for (const auto& w : report_.warnings) warnings.push_back(&w);
+  } else {
+    for (const auto& p : previews_) {
+      for (const auto& w : p.curve.warnings) warnings.push_back(&w);
+      for (const auto& w : p.text.warnings) warnings.push_back(&w);
+    }
+  }
+  if (!warnings.empty()) {
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "| %zu warnings", warnings);
+    ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "| %zu warnings", warnings.size());
     if (ImGui::IsItemHovered()) {
       ImGui::BeginTooltip();
-      if (have_result_)
-        for (const auto& w : report_.warnings) ImGui::TextUnformatted(w.c_str());
-      else
-        for (const auto& p : previews_)
-          for (const auto& w : p.text.warnings) ImGui::TextUnformatted(w.c_str());
+      for (const std::string* w : warnings) ImGui::TextUnformatted(w->c_str());
       ImGui::EndTooltip();
     }
   }

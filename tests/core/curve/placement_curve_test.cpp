@@ -209,6 +209,34 @@ TEST(PlacementCurve, SphereSplineConvergesToTheExactSphericalSpline) {
   EXPECT_LT(errors.back(), 2e-4 * R);
 }
 
+// A Bézier control point whose exponential map would leave the mesh stops at the boundary:
+// the curve still joins its points, and says so instead of bending quietly.
+TEST(PlacementCurve, ControlPointPastTheBoundaryIsReported) {
+  const Mesh mesh = make_plane({.size_x = 4, .size_y = 3, .res_x = 24, .res_y = 18});
+  const MeshGeometry g = make_mesh_geometry(mesh);
+  for (double dy : {0.0, -0.9}) {
+    const std::vector<Vec2> P = {{-1.6, -0.5 + dy}, {0.0, 1.4 + dy}, {1.6, 1.45 + dy}};
+    // The planar centripetal spline's first inner control point of span 1 to 2.
+    const double d0 = std::sqrt(glm::length(P[1] - P[0])), d1 = std::sqrt(glm::length(P[2] - P[1]));
+    const Vec2 tan = (P[2] - P[1]) * (d0 / (d1 * (d0 + d1))) - (P[0] - P[1]) * (d1 / (d0 * (d0 + d1)));
+    const Vec2 ctrl = P[1] + tan * (d1 / 3);
+    const bool outside = ctrl.y > 1.5;
+    ASSERT_EQ(outside, dy == 0.0) << "fixture: control point at y = " << ctrl.y;
+    std::vector<Vec3> P3;
+    for (auto p : P) P3.emplace_back(p.x, p.y, 0.0);
+    const PlacementCurve c = make_placement_curve(g, surface_points(g, P3));
+    test::expect_connected(g, c.path);
+    if (!outside) {
+      EXPECT_TRUE(c.warnings.empty()) << c.warnings.front();
+      continue;
+    }
+    ASSERT_EQ(c.warnings.size(), 1u);
+    EXPECT_NE(c.warnings[0].find("point 1"), std::string::npos) << c.warnings[0];
+    EXPECT_NE(c.warnings[0].find("boundary"), std::string::npos) << c.warnings[0];
+    for (const Vec3& q : c.positions) EXPECT_LE(q.y, 1.5 + 1e-12);
+  }
+}
+
 TEST(PlacementCurve, InputErrors) {
   const Mesh mesh = make_plane({.size_x = 2, .size_y = 2, .res_x = 4, .res_y = 4});
   const MeshGeometry g = make_mesh_geometry(mesh);

@@ -158,6 +158,35 @@ TEST(LabelWinding, FloodFillIsBoundedByTheText) {
   EXPECT_LT(r.explored_faces, 1500) << "of " << m.n_faces();
 }
 
+TEST(LabelWinding, SliverPiecesThinnerThanTheMinimumWidthAreLeftOut) {
+  Mesh m = grid();
+  std::vector<Vec2> square = {{-2.2, -1.3}, {0.9, -1.3}, {0.9, 1.4}, {-2.2, 1.4}};
+  const double w = 2e-5;  // a strip of this width: its mean width 2A/P is w / (1 + w / 2)
+  std::vector<Vec2> strip = {{1.2, 0.3}, {3.2, 0.3}, {3.2, 0.3 + w}, {1.2, 0.3 + w}};
+  for (double min_width : {0.0, 1e-3}) {
+    ContourFixture fx(m);
+    fx.polygon(at_height(square, 0));
+    fx.polygon(at_height(strip, 0), +1, 1);
+    CutOverlay ov = embed_contours(m, fx.all());
+    LabelOptions lo;
+    lo.min_piece_width = min_width;
+    TextRegion r = label_winding(m, ov, fx.all(), lo);
+    if (min_width == 0) {
+      EXPECT_NEAR(text_area(r), polygon_area(square) + polygon_area(strip), 1e-12);
+      EXPECT_TRUE(r.warnings.empty());
+      continue;
+    }
+    EXPECT_NEAR(text_area(r), polygon_area(square), 1e-12);
+    ASSERT_EQ(r.warnings.size(), 1u);
+    EXPECT_NE(r.warnings[0].find("glyph 1"), std::string::npos) << r.warnings[0];
+    int inside = 0;
+    for (size_t i = 0; i < r.triangles.size(); ++i) inside += r.inside[i];
+    EXPECT_EQ(inside, r.text_triangle_count);
+    for (const auto& e : r.boundary_edges)  // no wall along the strip
+      for (int v : e) EXPECT_LT(r.vertices[v].position.x, 1.0);
+  }
+}
+
 TEST(EmbedContours, ContourPointsOffTheMeshAreInputErrors) {
   Mesh m = grid();
   MappedContour c;
