@@ -20,6 +20,7 @@ struct LoadReport {
                                   // area lost) or three distinct collinear vertices (kept)
   int triangulated_polygons = 0;  // input polygons with more than 3 corners
   int flipped_faces = 0;          // faces reversed to agree with their neighbours' orientation
+  bool reversed_inside_out = false;  // closed, enclosing a negative volume: every face reversed
   int unreferenced_vertices = 0;  // input vertices no face uses (not in the mesh)
   int non_manifold_edges = 0;     // input edges shared by more than two faces
   std::vector<std::string> warnings;  // human-readable notes on all of the above

@@ -49,9 +49,10 @@ void note(LoadReport& r, size_t& listed, std::string text) {
 
 // Orients every edge-connected piece consistently (flipping the minority of its faces), by
 // breadth-first search across edges shared by exactly two triangles. Returns the number of
-// edges used by more than two triangles. Edges are grouped by sorting, not hashing: one
-// flat array, fast on meshes of millions of faces.
-int orient_consistently(std::vector<Tri>& tris, int& flipped) {
+// edges used by more than two triangles; `closed` says whether every edge has two faces.
+// Edges are grouped by sorting, not hashing: one flat array, fast on meshes of millions of
+// faces.
+int orient_consistently(std::vector<Tri>& tris, int& flipped, bool& closed) {
   const size_t nf = tris.size();
   struct Slot {
     uint64_t key;  // (min vertex, max vertex)
@@ -88,6 +89,7 @@ int orient_consistently(std::vector<Tri>& tris, int& flipped) {
       if (tris[g][s] == a && tris[g][(s + 1) % 3] == b) return true;
     return false;
   };
+  closed = std::find(neighbour.begin(), neighbour.end(), -1) == neighbour.end();
   std::vector<int8_t> flip(nf, -1);  // -1 unvisited, 0 keep, 1 flip
   std::vector<int> queue, piece;
   for (size_t seed = 0; seed < nf; ++seed) {
@@ -225,10 +227,25 @@ LoadedMesh mesh_from_soup(const PolygonSoup& soup, const std::string& source) {
   }
   tris = std::move(kept);
 
-  r.non_manifold_edges = orient_consistently(tris, r.flipped_faces);
+  bool closed = false;
+  r.non_manifold_edges = orient_consistently(tris, r.flipped_faces, closed);
   if (r.flipped_faces)
     r.warnings.push_back(std::to_string(r.flipped_faces) +
                          " faces were reversed to match their neighbours' orientation");
+  // A closed surface whose faces point inwards encloses a negative volume (divergence
+  // theorem). Outward is what every solid format and slicer means, and what makes an emboss
+  // go out of the part rather than into it; a cavity's inner shell is negative by itself but
+  // the whole stays positive, so only the total decides.
+  if (closed && r.non_manifold_edges == 0) {
+    double six_volume = 0;
+    for (const Tri& t : tris) six_volume += glm::dot(points[t[0]], glm::cross(points[t[1]], points[t[2]]));
+    if (six_volume < 0) {
+      for (Tri& t : tris) std::swap(t[1], t[2]);
+      r.reversed_inside_out = true;
+      r.warnings.push_back("the surface was inside out (its faces pointed into the part, enclosing a "
+                           "negative volume): every face was reversed so that they point outwards");
+    }
+  }
   if (r.non_manifold_edges)
     r.warnings.push_back(std::to_string(r.non_manifold_edges) +
                          " edges are shared by more than two faces (non-manifold)");

@@ -101,6 +101,7 @@ MeshInfo compute_mesh_info(const Mesh& mesh, const LoadReport* report) {
     info.dropped_faces = report->dropped_faces;
     info.triangulated_polygons = report->triangulated_polygons;
     info.flipped_faces = report->flipped_faces;
+    info.reversed_inside_out = report->reversed_inside_out;
     info.non_manifold_edges = report->non_manifold_edges;
     info.warnings = report->warnings;
     // The loader skipped faces with repeated vertices; zero-area ones it kept are counted above.

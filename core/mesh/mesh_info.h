@@ -18,6 +18,7 @@ struct MeshInfo {
   int degenerate_faces = 0;       // zero-area faces in the mesh, plus those the loader skipped
   int triangulated_polygons = 0;  // from the LoadReport
   int flipped_faces = 0;          // from the LoadReport
+  bool reversed_inside_out = false;  // from the LoadReport
   int isolated_vertices = 0;      // vertices without a face
   int components = 0;             // edge-connected pieces of faces
   int boundary_loops = 0;         // closed chains of boundary edges

@@ -31,6 +31,7 @@ int run_info(Args& args) {
         {"degenerate_faces", i.degenerate_faces},
         {"triangulated_polygons", i.triangulated_polygons},
         {"flipped_faces", i.flipped_faces},
+        {"reversed_inside_out", i.reversed_inside_out},
         {"unreferenced_vertices", loaded.report.unreferenced_vertices},
         {"isolated_vertices", i.isolated_vertices},
         {"components", i.components},
@@ -67,6 +68,7 @@ int run_info(Args& args) {
   row("degenerate faces", std::to_string(i.degenerate_faces));
   row("triangulated polygons", std::to_string(i.triangulated_polygons));
   row("flipped faces", std::to_string(i.flipped_faces));
+  row("reversed inside out", i.reversed_inside_out ? "yes" : "no");
   row("isolated vertices", std::to_string(i.isolated_vertices));
   row("components", std::to_string(i.components));
   row("boundary loops", std::to_string(i.boundary_loops));
@@ -93,7 +95,8 @@ GEOTEXT_VERB("info", "counts, bbox, boundary loops, closed, non-manifold, genus 
              "Loads MESH (.obj .ply .stl .off .gltf .glb) the way the editor does and prints\n"
              "its figures: vertices, faces, edges; what loading repaired (welded coincident\n"
              "vertices, dropped non-manifold faces, degenerate faces, triangulated polygons,\n"
-             "faces flipped to a consistent orientation); connected components, boundary\n"
+             "faces flipped to a consistent orientation, a closed surface that was inside out\n"
+             "reversed); connected components, boundary\n"
              "loops, whether it is closed, non-manifold vertices and edges, Euler\n"
              "characteristic, genus (closed meshes only), bounding box, surface area,\n"
              "enclosed volume (closed meshes only) and mean edge length.\n"

@@ -191,6 +191,61 @@ TEST_F(LoadMesh, RepairsAreCountedNeverSilent) {
   EXPECT_GT(m.mesh.calc_face_normal(Mesh::FaceHandle(1))[2], 0.99);
 }
 
+// Six times the signed volume the mesh's faces enclose (divergence theorem).
+double six_volume(const Mesh& m) {
+  double v = 0;
+  for (auto f : m.faces()) {
+    auto it = m.cfv_iter(f);
+    const auto a = m.point(*it), b = m.point(*++it), c = m.point(*++it);
+    v += OpenMesh::dot(a, OpenMesh::cross(b, c));
+  }
+  return v;
+}
+
+// An axis-aligned cube [lo, hi]^3 as OBJ lines, faces outward unless `inward`; vertex
+// numbers start after `base` earlier vertices.
+std::string cube_obj(double lo, double hi, int base, bool inward) {
+  std::string s;
+  for (int i = 0; i < 8; ++i)
+    s += "v " + std::to_string(i & 1 ? hi : lo) + " " + std::to_string(i & 2 ? hi : lo) + " " +
+         std::to_string(i & 4 ? hi : lo) + "\n";
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    s += "f";
+    for (int k = 0; k < 4; ++k) s += " " + std::to_string(base + 1 + q[inward ? 3 - k : k]);
+    s += "\n";
+  }
+  return s;
+}
+
+TEST_F(LoadMesh, ClosedSurfaceInsideOutIsReversed) {
+  LoadedMesh out = load_mesh(write("out.obj", cube_obj(0, 1, 0, false)));
+  EXPECT_FALSE(out.report.reversed_inside_out);
+  EXPECT_NEAR(six_volume(out.mesh), 6.0, 1e-12);
+
+  LoadedMesh in = load_mesh(write("in.obj", cube_obj(0, 1, 0, true)));
+  EXPECT_TRUE(in.report.reversed_inside_out);
+  EXPECT_EQ(in.report.flipped_faces, 0);  // consistent already, only the wrong way round
+  EXPECT_NEAR(six_volume(in.mesh), 6.0, 1e-12);
+  ASSERT_FALSE(in.report.warnings.empty());
+  EXPECT_CONTAINS(in.report.warnings.back(), "inside out");
+
+  // A cavity's shell faces into the cavity by itself; the whole encloses a positive volume.
+  LoadedMesh cavity = load_mesh(write("cavity.obj", cube_obj(0, 3, 0, false) + cube_obj(1, 2, 8, true)));
+  EXPECT_FALSE(cavity.report.reversed_inside_out);
+  EXPECT_NEAR(six_volume(cavity.mesh), 6.0 * 26, 1e-9);
+  LoadedMesh both_in = load_mesh(write("both.obj", cube_obj(0, 3, 0, true) + cube_obj(1, 2, 8, false)));
+  EXPECT_TRUE(both_in.report.reversed_inside_out);
+  EXPECT_NEAR(six_volume(both_in.mesh), 6.0 * 26, 1e-9);
+
+  // An open surface has no inside: left as it is.
+  std::string open = cube_obj(0, 1, 0, true);
+  open.erase(open.rfind("f "));
+  LoadedMesh o = load_mesh(write("open.obj", open));
+  EXPECT_FALSE(o.report.reversed_inside_out);
+  EXPECT_EQ(o.mesh.n_faces(), 10u);
+}
+
 TEST_F(LoadMesh, UnreferencedVerticesAreLeftOutAndReported) {
   LoadedMesh m = load_mesh(write("u.obj", "v 0 0 0\nv 9 9 9\nv 1 0 0\nv 0 1 0\nf 1 3 4\n"));
   EXPECT_EQ(m.mesh.n_vertices(), 3u);
