@@ -145,7 +145,7 @@ ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
                               s.distance, s.resnapped, s.reason});
   }
   r.warnings = snapped.warnings;
-  r.warnings.insert(r.warnings.end(), curve.warnings.begin(), curve.warnings.end());
+  r.warnings.insert(r.warnings.end(), curve.warnings.begin(), curve.warnings.end());  // = ItemCurve::warnings()
   r.warnings.insert(r.warnings.end(), text.warnings.begin(), text.warnings.end());
   return r;
 }
@@ -192,38 +192,31 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
                             FontCache& fonts, const PipelineOptions& options,
                             ItemReport& report) {
   const auto t_item = Clock::now();
-  const MeshGeometry& geom = pm.geometry;
-  check_item(item, index, geom.bbox.diagonal());
+  check_item(item, index, pm.geometry.bbox.diagonal());
   PipelineItemResult out;
   StageTimes times;
 
   checkpoint(options, PipelineStage::Snap, index);
-  auto t0 = Clock::now();
   SnapOptions snap_opt;
   snap_opt.max_distance_fraction = options.max_snap_fraction;
   snap_opt.point_name = [&](size_t p) {
     return options.point_name ? options.point_name(index, p)
                               : item_name(index) + ".curve[" + std::to_string(p) + "]";
   };
-  SnapCurveResult snapped = snap_curve_points(geom, pm.query, item.curve, snap_opt);
-  for (const SnappedPoint& s : snapped.points) out.curve_points.push_back(s.point);
-  times.snap_ms = ms_since(t0);
-
   checkpoint(options, PipelineStage::Curve, index);
-  t0 = Clock::now();
-  CurveOptions curve_opt;
-  curve_opt.closed = item.closed;
-  out.curve = make_placement_curve(geom, out.curve_points, curve_opt);
-  times.placement_curve_ms = ms_since(t0);
+  ItemCurve ic = make_item_curve(pm, item, snap_opt);
+  times.snap_ms = ic.snap_ms;
+  times.placement_curve_ms = ic.curve_ms;
+  out.curve_points = ic.points;
+  out.curve = std::move(ic.curve);
 
   checkpoint(options, PipelineStage::Layout, index);
-  t0 = Clock::now();
-  Font font = fonts.get(item.font);
-  GlyphRun run = shape_text(font, item.text);
+  auto t0 = Clock::now();
+  GlyphRun run = shape_item(fonts, item);
   times.shaping_ms = ms_since(t0);
 
   LayoutTimings lt;
-  out.text = layout_text(geom, out.curve, run, layout_options(item), &lt);
+  out.text = layout_item(pm, item, out.curve, run, &lt);
   times.outline_mapping_ms = lt.mapping_ms;
   times.curve_generation_ms = lt.curves_ms;
   times.self_intersection_ms = lt.self_intersection_ms;
@@ -239,12 +232,12 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   build_opt.find_max_valid_offset = options.find_max_valid_offset;
   build_opt.query = &pm.query;
   build_opt.cancel = options.cancel;
-  out.patch = build_text(pm.mesh, geom, out.text, build_opt, &out.build);
+  out.patch = build_text(pm.mesh, pm.geometry, out.text, build_opt, &out.build);
   times.text_generation_ms = ms_since(t0);
   check_region(pm, out.patch, index);
   check_winding(out.build, out.text, item, index);
 
-  report = make_item_report(item, run, out.text, out.curve, snapped, item.curve);
+  report = make_item_report(item, run, out.text, out.curve, ic.snapped, item.curve);
   const BuildReport& b = out.build;
   report.warnings.insert(report.warnings.end(), b.warnings.begin(), b.warnings.end());
   report.volume_change = b.volume_change;
@@ -377,16 +370,5 @@ ProjectItem with_snapped_curve(const MeshGeometry& geom, const ProjectItem& item
   return out;
 }
 
-LayoutOptions layout_options(const ProjectItem& item) {
-  LayoutOptions o;
-  o.size = item.size;
-  o.fit = item.fit;
-  o.mapping = item.mapping;
-  o.start = item.start;
-  o.align = item.align;
-  o.spacing = item.spacing;
-  o.samples = item.samples;
-  return o;
-}
 
 }  // namespace geotext

@@ -24,6 +24,7 @@
 #include "core/layout/mapped_text.h"
 #include "core/mesh/load_mesh.h"
 #include "core/mesh/mesh.h"
+#include "core/project/item_stages.h"
 #include "core/project/project.h"
 #include "core/project/report.h"
 
@@ -113,8 +114,5 @@ PipelineResult run_pipeline(const PipelineMesh& mesh, const std::vector<ProjectI
 // their surface position), as a project file should store them.
 ProjectItem with_snapped_curve(const MeshGeometry& geom, const ProjectItem& item,
                                const PipelineItemResult& result);
-
-// The layout options of a project item, as the pipeline and the editor's preview use them.
-LayoutOptions layout_options(const ProjectItem& item);
 
 }  // namespace geotext

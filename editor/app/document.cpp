@@ -1,36 +1,6 @@
 #include "editor/app/document.h"
 
 namespace geotext::editor {
-namespace {
-
-bool same_curve(const ProjectItem& a, const ProjectItem& b) {
-  if (a.closed != b.closed || a.curve.size() != b.curve.size()) return false;
-  for (size_t i = 0; i < a.curve.size(); ++i) {
-    const ProjectCurvePoint &p = a.curve[i], &q = b.curve[i];
-    if (p.face != q.face || p.bary != q.bary || p.position != q.position) return false;
-  }
-  return true;
-}
-
-bool same_layout(const ProjectItem& a, const ProjectItem& b) {
-  return a.text == b.text && a.font == b.font && a.size == b.size && a.fit == b.fit &&
-         a.mapping == b.mapping && a.spacing == b.spacing && a.start == b.start &&
-         a.align == b.align && a.samples == b.samples;
-}
-
-bool same_build(const ProjectItem& a, const ProjectItem& b) {
-  return a.offset == b.offset && a.text_only == b.text_only && a.normal_mode == b.normal_mode;
-}
-
-}  // namespace
-
-StageDirty stage_changes(const ProjectItem& before, const ProjectItem& after) {
-  StageDirty d;
-  d.curve = !same_curve(before, after);
-  d.layout = d.curve || !same_layout(before, after);
-  d.build = d.layout || !same_build(before, after);
-  return d;
-}
 
 bool same_item(const ProjectItem& a, const ProjectItem& b) {
   return !stage_changes(a, b).any() && a.extra == b.extra;

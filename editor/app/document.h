@@ -11,20 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "core/project/item_stages.h"
 #include "core/project/project.h"
 
 namespace geotext::editor {
 
-// Which pipeline stages of an item a change invalidates (dirty propagation): a curve
-// change invalidates layout and build; a text/font/layout option change layout and build;
-// an offset / text-only / normal-mode change only the build.
-struct StageDirty {
-  bool curve = false;   // the placement curve must be rebuilt
-  bool layout = false;  // the mapped outlines must be recomputed
-  bool build = false;   // the cut-and-offset patch must be rebuilt
-  bool any() const { return curve || layout || build; }
-};
-StageDirty stage_changes(const ProjectItem& before, const ProjectItem& after);
+// Which stages an edit makes stale: stage_changes (core/project/item_stages.h).
 
 class EditorDocument {
  public:

@@ -3,8 +3,7 @@
 #include "core/base/errors.h"
 #include "core/base/timing.h"
 #include "core/font/shape_text.h"
-#include "core/layout/layout_text.h"
-#include "core/project/snap_curve_points.h"
+#include "core/project/item_stages.h"
 
 namespace geotext::editor {
 
@@ -14,13 +13,8 @@ ItemPreview preview_curve(const PipelineMesh& mesh, const ProjectItem& item) {
   if (item.curve.size() < need) return p;
   auto t0 = Clock::now();
   try {
-    SnapCurveResult snapped = snap_curve_points(mesh.geometry, mesh.query, item.curve);
-    std::vector<SurfacePoint> pts;
-    pts.reserve(snapped.points.size());
-    for (const SnappedPoint& s : snapped.points) pts.push_back(s.point);
-    CurveOptions co;
-    co.closed = item.closed;
-    p.curve = make_placement_curve(mesh.geometry, pts, co);
+    ItemCurve ic = make_item_curve(mesh, item);
+    p.curve = std::move(ic.curve);
     p.has_curve = true;
   } catch (const InputError& e) {
     p.error = e.what();
@@ -43,7 +37,7 @@ void preview_layout(const PipelineMesh& mesh, const ProjectItem& item, const Gly
   p.error.clear();
   auto t0 = Clock::now();
   try {
-    p.text = layout_text(mesh.geometry, p.curve, run, layout_options(item));
+    p.text = layout_item(mesh, item, p.curve, run);
     p.has_text = true;
   } catch (const InputError& e) {
     p.error = e.what();
@@ -57,7 +51,7 @@ ItemPreview preview_item(const PipelineMesh& mesh, const ProjectItem& item, Font
   auto t0 = Clock::now();
   GlyphRun run;
   try {
-    run = shape_text(fonts.get(item.font), item.text, preview_shape_options());
+    run = shape_item(fonts, item, preview_shape_options());
   } catch (const InputError& e) {
     p.error = e.what();
     p.layout_ms = ms_since(t0);

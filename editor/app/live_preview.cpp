@@ -27,7 +27,7 @@ void LivePreview::layout_stage(const PipelineMesh& mesh, const ProjectItem& item
     slot.shape_error.clear();
     slot.run = GlyphRun();
     try {
-      slot.run = shape_text(fonts_.get(item.font), item.text, preview_shape_options());
+      slot.run = shape_item(fonts_, item, preview_shape_options());
     } catch (const InputError& e) {
       slot.shape_error = e.what();
     }
@@ -55,7 +55,7 @@ size_t LivePreview::update(const PipelineMesh& mesh, const std::vector<ProjectIt
     if (slot.valid) {
       d = stage_changes(slot.input, item);
     } else {
-      d.curve = d.layout = d.build = true;
+      d.curve = d.shape = d.layout = d.build = true;
     }
     if (!d.layout) continue;  // an offset change is the build's alone
     ++recomputed;

@@ -136,4 +136,14 @@ std::vector<Vec3> parse_points(std::string_view text, std::string_view what) {
   return points;
 }
 
+std::vector<ProjectCurvePoint> parse_curve_points(std::string_view text, std::string_view what) {
+  std::vector<ProjectCurvePoint> out;
+  for (const Vec3& p : parse_points(text, what)) {
+    ProjectCurvePoint cp;
+    cp.position = p;
+    out.push_back(cp);
+  }
+  return out;
+}
+
 }  // namespace geotext::cli

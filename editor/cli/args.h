@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/base/types.h"
+#include "core/project/project.h"
 
 namespace geotext::cli {
 
@@ -41,6 +42,8 @@ class Args {
 Vec3 parse_vec3(std::string_view text, std::string_view what);
 // "X,Y,Z;X,Y,Z;..." -> points; `what` names the value in the error message.
 std::vector<Vec3> parse_points(std::string_view text, std::string_view what);
+// The same points as a project item's curve, each to be snapped from its position.
+std::vector<ProjectCurvePoint> parse_curve_points(std::string_view text, std::string_view what);
 double parse_number(std::string_view text, std::string_view what);
 
 }  // namespace geotext::cli

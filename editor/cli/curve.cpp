@@ -5,10 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/errors.h"
-#include "core/curve/placement_curve.h"
-#include "core/geodesic/surface_query.h"
-#include "core/mesh/load_mesh.h"
-#include "core/project/snap_curve_points.h"
+#include "core/project/item_stages.h"
+#include "core/project/pipeline.h"
 #include "editor/cli/verb.h"
 
 namespace geotext::cli {
@@ -26,24 +24,21 @@ int run_curve(Args& args) {
   const int samples = args.integer("--samples", CurveOptions{}.samples_per_span);
   args.finish();
 
-  const std::vector<Vec3> given = parse_points(points_text, "--points");
+  const std::vector<ProjectCurvePoint> given = parse_curve_points(points_text, "--points");
   if (given.size() < 2)
     throw InputError("--points needs at least 2 points \"X,Y,Z;X,Y,Z\", got " + std::to_string(given.size()));
-  const LoadedMesh loaded = load_mesh(mesh_path);
-  const MeshGeometry geom = make_mesh_geometry(loaded.mesh);
-  const SurfaceQuery query(loaded.mesh);
+  ProjectItem item;
+  item.closed = closed;
+  item.curve = given;
+  const auto pm = load_pipeline_mesh(mesh_path);
+  const MeshGeometry& geom = pm->geometry;
   SnapOptions snap_opt;
   snap_opt.point_name = [](size_t i) { return "--points point " + std::to_string(i + 1); };
-  const SnapCurveResult snapped = snap_positions(geom, query, given, snap_opt);
-  std::vector<SurfacePoint> pts;
-  for (const auto& s : snapped.points) pts.push_back(s.point);
-
-  CurveOptions opt;
-  opt.closed = closed;
-  opt.samples_per_span = samples;
-  const PlacementCurve curve = make_placement_curve(geom, pts, opt);
-  std::vector<std::string> warnings = snapped.warnings;
-  warnings.insert(warnings.end(), curve.warnings.begin(), curve.warnings.end());
+  const ItemCurve ic = make_item_curve(*pm, item, snap_opt, samples);
+  const SnapCurveResult& snapped = ic.snapped;
+  const std::vector<SurfacePoint>& pts = ic.points;
+  const PlacementCurve& curve = ic.curve;
+  const std::vector<std::string> warnings = ic.warnings();
 
   if (!as_json) {
     for (const std::string& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -69,7 +64,7 @@ int run_curve(Args& args) {
   out["points"] = json::array();
   for (size_t i = 0; i < snapped.points.size(); ++i) {
     const auto& s = snapped.points[i];
-    out["points"].push_back({{"given", v3(given[i])}, {"xyz", v3(s.position)}, {"face", s.point.face},
+    out["points"].push_back({{"given", v3(given[i].position)}, {"xyz", v3(s.position)}, {"face", s.point.face},
                              {"bary", v3(s.point.bary)}, {"distance", s.distance},
                              {"s", curve.arc[curve.knots[i]]}, {"sample", curve.knots[i]}});
   }

@@ -86,11 +86,7 @@ int run_emboss(Args& args) {
   out.project = args.value("--save-project").value_or("");
   args.finish();
 
-  for (const Vec3& p : parse_points(curve_text, "emboss --curve")) {
-    ProjectCurvePoint cp;
-    cp.position = p;
-    item.curve.push_back(cp);
-  }
+  item.curve = parse_curve_points(curve_text, "emboss --curve");
   if (item.curve.size() < 2)
     throw InputError("emboss: --curve needs at least two points \"X,Y,Z;X,Y,Z\"");
   check_output_paths(out);

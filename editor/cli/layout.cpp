@@ -8,11 +8,9 @@
 
 #include "core/base/errors.h"
 #include "core/export/save_file_atomic.h"
-#include "core/font/shape_text.h"
-#include "core/layout/layout_text.h"
-#include "core/mesh/load_mesh.h"
+#include "core/project/item_stages.h"
 #include "core/project/outlines_json.h"
-#include "core/project/snap_curve_points.h"
+#include "core/project/pipeline.h"
 #include "core/base/timing.h"
 #include "editor/cli/verb.h"
 
@@ -48,14 +46,17 @@ int run_layout(Args& args) {
   args.finish();
 
   if (size && fit) throw InputError("give either --size or --fit, not both");
-  LayoutOptions opt;
-  opt.fit = fit || !size;
-  if (size) opt.size = *size;
-  opt.mapping = parse_mapping(mapping);
-  opt.align = parse_align(align);
-  opt.start = start;
-  opt.spacing = spacing;
-  opt.samples = samples;
+  ProjectItem item;
+  item.text = text;
+  item.font = font_spec;
+  item.fit = fit || !size;
+  if (size) item.size = *size;
+  item.mapping = parse_mapping(mapping);
+  item.align = parse_align(align);
+  item.start = start;
+  item.spacing = spacing;
+  item.samples = samples;
+  item.closed = closed;
   if (text.empty()) throw InputError("--text is empty");
   check_output("--outlines", outlines_path);
   if (report_path) {
@@ -63,44 +64,37 @@ int run_layout(Args& args) {
     if (std::filesystem::absolute(*report_path) == std::filesystem::absolute(outlines_path))
       throw IoError("--report and --outlines name the same file '" + outlines_path + "'");
   }
-  const std::vector<Vec3> given = parse_points(curve_text, "--curve");
+  const std::vector<ProjectCurvePoint> given = parse_curve_points(curve_text, "--curve");
   if (given.size() < 2)
     throw InputError("--curve needs at least 2 points \"X,Y,Z;X,Y,Z\", got " + std::to_string(given.size()));
+  item.curve = given;
 
-  auto t0 = Clock::now();
-  const LoadedMesh loaded = load_mesh(mesh_path);
-  const MeshGeometry geom = make_mesh_geometry(loaded.mesh);
-  const SurfaceQuery query(loaded.mesh);
-  const double load_ms = ms_since(t0);
+  const auto pm = load_pipeline_mesh(mesh_path);
+  const MeshGeometry& geom = pm->geometry;
 
-  t0 = Clock::now();
   SnapOptions snap_opt;
   snap_opt.point_name = [](size_t i) { return "--curve point " + std::to_string(i + 1); };
-  const SnapCurveResult snapped = snap_positions(geom, query, given, snap_opt);
-  std::vector<SurfacePoint> pts;
-  for (const auto& s : snapped.points) pts.push_back(s.point);
-  const double snap_ms = ms_since(t0);
+  const ItemCurve ic = make_item_curve(*pm, item, snap_opt);
+  const SnapCurveResult& snapped = ic.snapped;
 
-  t0 = Clock::now();
-  CurveOptions curve_opt;
-  curve_opt.closed = closed;
-  const PlacementCurve curve = make_placement_curve(geom, pts, curve_opt);
-  const double curve_ms = ms_since(t0);
-
-  t0 = Clock::now();
-  const Font font = load_font(font_spec);
+  auto t0 = Clock::now();
+  FontCache fonts;
+  const Font font = fonts.get(font_spec);
   ShapeOptions shape_opt;
   shape_opt.allow_missing = true;  // missing glyphs are listed, not fatal
-  const GlyphRun run = shape_text(font, text, shape_opt);
+  const GlyphRun run = shape_item(fonts, item, shape_opt);
   const double shape_ms = ms_since(t0);
 
   LayoutTimings tm;
-  const MappedText mt = layout_text(geom, curve, run, opt, &tm);
+  const MappedText mt = layout_item(*pm, item, ic.curve, run, &tm);
+  const PlacementCurve& curve = ic.curve;
+  std::vector<std::string> warnings = ic.warnings();
+  warnings.insert(warnings.end(), mt.warnings.begin(), mt.warnings.end());
 
   json outlines = outlines_to_json(geom, mt);
   outlines["text"] = text;
   outlines["font"] = {{"family", font.family()}, {"style", font.style()}, {"file", font.file()}};
-  outlines["mapping"] = to_string(opt.mapping);
+  outlines["mapping"] = to_string(item.mapping);
   outlines["start_s"] = mt.start_s;
   outlines["text_length"] = mt.text_length;
   outlines["missing"] = mt.missing;
@@ -122,10 +116,10 @@ int run_layout(Args& args) {
                        {"self_intersection", tm.self_intersection_ms},
                        {"collision", tm.collision_ms},
                        {"layout_total", tm.total_ms},
-                       {"placement_curve", curve_ms},
-                       {"snap", snap_ms},
+                       {"placement_curve", ic.curve_ms},
+                       {"snap", ic.snap_ms},
                        {"shaping", shape_ms},
-                       {"load", load_ms}};
+                       {"load", pm->load_ms}};
     rep["counts"] = {{"glyphs", tm.glyphs},
                      {"contours", tm.contours},
                      {"control_points", tm.control_points},
@@ -139,11 +133,11 @@ int run_layout(Args& args) {
     rep["size"] = mt.scale;
     rep["curve_length"] = mt.curve_length;
     rep["text_length"] = mt.text_length;
-    rep["mapping"] = to_string(opt.mapping);
+    rep["mapping"] = to_string(item.mapping);
     rep["font"] = {{"family", font.family()}, {"file", font.file()}};
     rep["curve_points"] = json::array();
     for (size_t i = 0; i < snapped.points.size(); ++i)
-      rep["curve_points"].push_back({{"given", v3(given[i])}, {"xyz", v3(snapped.points[i].position)},
+      rep["curve_points"].push_back({{"given", v3(given[i].position)}, {"xyz", v3(snapped.points[i].position)},
                                      {"distance", snapped.points[i].distance}});
     rep["glyphs"] = json::array();
     for (const MappedGlyph& g : mt.glyphs)
@@ -152,9 +146,7 @@ int run_layout(Args& args) {
                                {"collision_shift", g.collision_shift}, {"hit_boundary", g.hit_boundary},
                                {"self_intersecting", g.self_intersecting}, {"colliding", g.colliding}});
     rep["missing"] = mt.missing;
-    json warnings = snapped.warnings;
-    for (const auto& w : mt.warnings) warnings.push_back(w);
-    rep["warnings"] = std::move(warnings);
+    rep["warnings"] = warnings;
     save_file_atomic(*report_path, rep.dump(2) + "\n");
   }
 
@@ -162,7 +154,7 @@ int run_layout(Args& args) {
               "in %.3f ms; wrote %s\n",
               tm.glyphs, tm.contours, tm.outline_points, mt.scale, mt.curve_length, tm.total_ms,
               outlines_path.c_str());
-  for (const auto& w : mt.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   return 0;
 }
 

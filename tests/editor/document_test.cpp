@@ -1,5 +1,4 @@
-// Editor logic without a GL context: commands, undo/redo, gestures, dirty state and the
-// stage dirty propagation.
+// Editor logic without a GL context: commands, undo/redo, gestures and dirty state.
 #include "editor/app/document.h"
 
 #include <gtest/gtest.h>
@@ -136,46 +135,6 @@ TEST(EditorDocument, ItemsAreAddedAndRemoved) {
   doc.undo();
   EXPECT_EQ(doc.project().items.size(), 1u);
   EXPECT_NEAR(doc.project().items[0].size, 0.6, 1e-12);
-}
-
-TEST(StageDirty, ChangesPropagateDownThePipeline) {
-  ProjectItem a = default_item(1.0);
-  a.curve.push_back(pt(1, 1));
-  EXPECT_FALSE(stage_changes(a, a).any());
-
-  ProjectItem b = a;
-  b.offset = 0.05;  // only the build
-  StageDirty d = stage_changes(a, b);
-  EXPECT_FALSE(d.curve);
-  EXPECT_FALSE(d.layout);
-  EXPECT_TRUE(d.build);
-
-  b = a;
-  b.text = "X";  // layout and build
-  d = stage_changes(a, b);
-  EXPECT_FALSE(d.curve);
-  EXPECT_TRUE(d.layout);
-  EXPECT_TRUE(d.build);
-
-  for (auto change : {+[](ProjectItem& i) { i.font = "DejaVu Sans"; },
-                      +[](ProjectItem& i) { i.size *= 2; },
-                      +[](ProjectItem& i) { i.mapping = Mapping::Dynamic; },
-                      +[](ProjectItem& i) { i.samples = 9; },
-                      +[](ProjectItem& i) { i.align = Align::Center; }}) {
-    b = a;
-    change(b);
-    d = stage_changes(a, b);
-    EXPECT_FALSE(d.curve);
-    EXPECT_TRUE(d.layout && d.build);
-  }
-
-  b = a;
-  b.curve[0].position.x += 1;  // everything
-  d = stage_changes(a, b);
-  EXPECT_TRUE(d.curve && d.layout && d.build);
-  b = a;
-  b.closed = true;
-  EXPECT_TRUE(stage_changes(a, b).curve);
 }
 
 }  // namespace

@@ -1,0 +1,87 @@
+// The front half of one item's pipeline; see item_stages.h.
+#include "core/project/item_stages.h"
+
+#include "core/base/timing.h"
+#include "core/project/pipeline.h"
+
+namespace geotext {
+namespace {
+
+bool same_curve(const ProjectItem& a, const ProjectItem& b) {
+  if (a.closed != b.closed || a.curve.size() != b.curve.size()) return false;
+  for (size_t i = 0; i < a.curve.size(); ++i) {
+    const ProjectCurvePoint &p = a.curve[i], &q = b.curve[i];
+    if (p.face != q.face || p.bary != q.bary || p.position != q.position) return false;
+  }
+  return true;
+}
+
+bool same_shape(const ProjectItem& a, const ProjectItem& b) {
+  return a.text == b.text && a.font == b.font;
+}
+
+bool same_layout(const ProjectItem& a, const ProjectItem& b) {
+  return a.size == b.size && a.fit == b.fit && a.mapping == b.mapping && a.spacing == b.spacing &&
+         a.start == b.start && a.align == b.align && a.samples == b.samples;
+}
+
+bool same_build(const ProjectItem& a, const ProjectItem& b) {
+  return a.offset == b.offset && a.text_only == b.text_only && a.normal_mode == b.normal_mode;
+}
+
+}  // namespace
+
+StageDirty stage_changes(const ProjectItem& before, const ProjectItem& after) {
+  StageDirty d;
+  d.curve = !same_curve(before, after);
+  d.shape = !same_shape(before, after);
+  d.layout = d.curve || d.shape || !same_layout(before, after);
+  d.build = d.layout || !same_build(before, after);
+  return d;
+}
+
+std::vector<std::string> ItemCurve::warnings() const {
+  std::vector<std::string> w = snapped.warnings;
+  w.insert(w.end(), curve.warnings.begin(), curve.warnings.end());
+  return w;
+}
+
+ItemCurve make_item_curve(const PipelineMesh& mesh, const ProjectItem& item, const SnapOptions& snap,
+                          int samples_per_span) {
+  ItemCurve out;
+  auto t0 = Clock::now();
+  out.snapped = snap_curve_points(mesh.geometry, mesh.query, item.curve, snap);
+  out.points.reserve(out.snapped.points.size());
+  for (const SnappedPoint& s : out.snapped.points) out.points.push_back(s.point);
+  out.snap_ms = ms_since(t0);
+  t0 = Clock::now();
+  CurveOptions co;
+  co.closed = item.closed;
+  co.samples_per_span = samples_per_span;
+  out.curve = make_placement_curve(mesh.geometry, out.points, co);
+  out.curve_ms = ms_since(t0);
+  return out;
+}
+
+GlyphRun shape_item(FontCache& fonts, const ProjectItem& item, const ShapeOptions& options) {
+  return shape_text(fonts.get(item.font), item.text, options);
+}
+
+MappedText layout_item(const PipelineMesh& mesh, const ProjectItem& item,
+                       const PlacementCurve& curve, const GlyphRun& run, LayoutTimings* timings) {
+  return layout_text(mesh.geometry, curve, run, layout_options(item), timings);
+}
+
+LayoutOptions layout_options(const ProjectItem& item) {
+  LayoutOptions o;
+  o.size = item.size;
+  o.fit = item.fit;
+  o.mapping = item.mapping;
+  o.start = item.start;
+  o.align = item.align;
+  o.spacing = item.spacing;
+  o.samples = item.samples;
+  return o;
+}
+
+}  // namespace geotext
