@@ -1,6 +1,6 @@
-# One static library per pipeline stage (DESIGN.md §2). A stage links only the stages
-# above it, so a wrong-way include fails to link instead of slipping in. No GL, GLFW or
-# ImGui include path is ever added here.
+# One static library per pipeline stage (docs/ARCHITECTURE.md, "The parts"). A stage links
+# only the stages above it, so a wrong-way include fails to link instead of slipping in. No
+# GL, GLFW or ImGui include path is ever added here.
 
 function(geotext_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})

@@ -1,4 +1,4 @@
-// The `geotext` executable: CLI verbs (DESIGN.md §5) and, with no verb, the editor.
+// The `geotext` executable: CLI verbs (docs/CLI.md) and, with no verb, the editor.
 // This is the one place that catches input errors: it prints one line and exits 1.
 #include <algorithm>
 #include <cstdio>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The one benchmark command (issue 7; docs/BENCHMARKS.md): builds Release in build-bench,
+# The one benchmark command (docs/BENCHMARKS.md): builds Release in build-bench,
 # runs the paper comparison (tests/bench/paper_bench.cpp: the paper's Tables 3-6 setups,
 # the CGAL Boolean baseline, the far-component scaling series) and then every other
 # Google Benchmark program in tests/bench, and writes

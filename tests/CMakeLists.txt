@@ -76,7 +76,7 @@ if(GEOTEXT_BUILD_EDITOR)
   add_test(NAME gui.xdotool_three_points
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/xdotool_test.sh $<TARGET_FILE:geotext>)
   set_tests_properties(gui.xdotool_three_points PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-  # Issue 6's whole user workflow by real input (tests/gui/workflow_test.sh says which
+  # The editor's whole user workflow by real input (tests/gui/workflow_test.sh says which
   # steps); slow under a software GL driver on a loaded machine, hence the long timeout.
   add_test(NAME gui.workflow
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/workflow_test.sh $<TARGET_FILE:geotext>)

@@ -1,4 +1,4 @@
-// The placement curve (DESIGN.md §3–4, issue 3 item 6): a geodesic cubic Hermite spline
+// The placement curve (docs/ARCHITECTURE.md, "The data"): a geodesic cubic Hermite spline
 // through the clicked surface points, with centripetal Catmull-Rom tangents (Barry &
 // Goldman 1988; Yuksel, Schaefer & Keyser 2011) taken from the log map of the neighbours.
 // Each span is a cubic geodesic Bézier (de Casteljau with glerp, GeoText paper §3.3) whose

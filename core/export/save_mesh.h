@@ -1,6 +1,6 @@
-// Saving a mesh as OBJ, PLY, STL, OFF, glTF or GLB (issue 2 item 3, DESIGN.md §1.5). The
-// format comes from the extension. Every file is written to a temporary beside the target
-// and renamed over it, so a failed save leaves no partial file.
+// Saving a mesh as OBJ, PLY, STL, OFF, glTF or GLB. The format comes from the extension.
+// Every file is written to a temporary beside the target and renamed over it, so a failed
+// save leaves no partial file.
 #pragma once
 
 #include <filesystem>

@@ -13,7 +13,7 @@
 
 namespace geotext {
 
-// The default font (issue 2, item 9): metric-compatible with the Arial the paper used.
+// The default font: metric-compatible with the Arial the paper used.
 inline constexpr const char* kDefaultFontFamily = "Liberation Sans";
 inline constexpr const char* kFallbackFontFamily = "DejaVu Sans";
 

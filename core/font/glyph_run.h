@@ -1,5 +1,6 @@
 // Shaped text as plain data: glyph outlines in em units (em square = 1) and pen positions
-// from HarfBuzz. Produced by core/font, consumed by core/layout (DESIGN.md §3).
+// from HarfBuzz. Produced by core/font, consumed by core/layout (docs/ARCHITECTURE.md, "The
+// data").
 #pragma once
 
 #include <array>

@@ -1,5 +1,6 @@
-// Per-mesh geometry cache for the geodesic toolkit (DESIGN.md §3): built once per mesh load,
-// flat arrays indexed by face / vertex, so every query touches only what it visits.
+// Per-mesh geometry cache for the geodesic toolkit (docs/ARCHITECTURE.md, "The data"):
+// built once per mesh load, flat arrays indexed by face / vertex, so every query touches
+// only what it visits.
 // Frames: each face has a 2D layout with corner 0 at the origin and corner 1 on +x, and the
 // matching orthonormal 3D frame (e1 along corner0->corner1, e2 = n x e1, n the unit normal).
 // Angles come from atan2 (robust on slivers); angle sums Theta_v drive the vertex rule of

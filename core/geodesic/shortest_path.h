@@ -1,4 +1,4 @@
-// Local shortest geodesics between two surface points (DESIGN.md §4). A* on the face graph
+// Local shortest geodesics between two surface points. A* on the face graph
 // (Euclidean heuristic, a visit budget) finds a strip of faces; the strip is unfolded in
 // double and shortened by the funnel algorithm (Lee & Preparata 1984); then every bend vertex
 // whose other side is shorter (angle < pi there) is rerouted around that side, as in the

@@ -1,4 +1,4 @@
-// A point on the mesh surface, and paths made of them (DESIGN.md §3).
+// A point on the mesh surface, and paths made of them (docs/ARCHITECTURE.md, "The data").
 // Every point the pipeline produces is a SurfacePoint; positions are derived, not stored.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Text on the surface (issue 4; GeoText paper, Symmetry 2025, §3.2–§4): places a shaped
+// Text on the surface (GeoText paper, Symmetry 2025, §3.2–§4): places a shaped
 // GlyphRun along a PlacementCurve with real typography, maps every outline control point by
 // the paper's static (one frame per glyph, straightest geodesic of (x, y)·scale) or dynamic
 // (x picks the arc length, y is traced along ±N there) mapping, rebuilds each outline

@@ -1,6 +1,7 @@
 // Text laid out on the surface: per glyph its frame, mapped control points, closed surface
-// outlines with their winding sign, its oriented box and the shift applied (DESIGN.md §3).
-// Produced by core/layout, consumed by core/cut and core/patch, drawn by the editor.
+// outlines with their winding sign, its oriented box and the shift applied
+// (docs/ARCHITECTURE.md, "The data"). Produced by core/layout, consumed by core/cut and
+// core/patch, drawn by the editor.
 #pragma once
 
 #include <array>
@@ -30,7 +31,7 @@ struct MappedGlyph {
   std::array<Vec3, 4> box{};        // oriented box corners (world), counter-clockwise about n
   std::vector<SurfacePoint> control_points;  // every mapped outline control point
   std::vector<MappedContour> contours;       // closed outlines of this glyph
-  // Added by core/layout (issue 4): how the glyph got where it is, and what went wrong.
+  // Added by core/layout: how the glyph got where it is, and what went wrong.
   unsigned glyph_id = 0;                 // glyph index in the font
   double self_intersection_shift = 0.0;  // this glyph's own shift for self-intersection (dynamic)
   double collision_shift = 0.0;          // this glyph's own shift for collisions

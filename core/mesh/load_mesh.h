@@ -1,8 +1,8 @@
 // Loading a triangle mesh from OBJ, PLY (ascii, binary little/big endian), STL (ascii,
-// binary), OFF, glTF and GLB (issue 2 items 3-4). Every format is read into a polygon soup
-// by our own bounds-checked parser (tinygltf for glTF), then one builder welds coincident
-// vertices, triangulates polygons, makes orientation consistent and builds the OpenMesh
-// mesh; whatever it had to repair or drop is counted in the LoadReport, never lost silently.
+// binary), OFF, glTF and GLB. Every format is read into a polygon soup by our own
+// bounds-checked parser (tinygltf for glTF), then one builder welds coincident vertices,
+// triangulates polygons, makes orientation consistent and builds the OpenMesh mesh;
+// whatever it had to repair or drop is counted in the LoadReport, never lost silently.
 #pragma once
 
 #include <filesystem>

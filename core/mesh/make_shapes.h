@@ -1,6 +1,6 @@
-// Procedural test shapes (issue 2 item 6). They are the fixtures of every analytic test, so
-// each is deterministic, outward-oriented (CCW seen from outside, conventions.h) and, when
-// closed, has no duplicate vertices (exact shared positions, one vertex each).
+// Procedural test shapes. They are the fixtures of every analytic test, so each is
+// deterministic, outward-oriented (CCW seen from outside, conventions.h) and, when closed,
+// has no duplicate vertices (exact shared positions, one vertex each).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The in-memory mesh: an OpenMesh triangle mesh with double-precision points.
-// The base mesh is never modified by building text (DESIGN.md §3).
+// The base mesh is never modified by building text (docs/ARCHITECTURE.md, "The data").
 #pragma once
 
 #include <array>

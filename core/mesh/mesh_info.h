@@ -1,6 +1,6 @@
-// Summary figures of a mesh for `geotext info` and the tests (issue 2 item 5): counts,
-// topology (components, boundary loops, closedness, non-manifold elements, genus) and
-// geometry (bbox, area, enclosed volume, mean edge length).
+// Summary figures of a mesh for `geotext info` and the tests: counts, topology (components,
+// boundary loops, closedness, non-manifold elements, genus) and geometry (bbox, area,
+// enclosed volume, mean edge length).
 #pragma once
 
 #include <optional>

@@ -1,7 +1,7 @@
-// The result of building text: an overlay on the untouched base mesh (DESIGN.md §3).
-// It names the base faces it replaces and brings new vertices and faces; applying it gives
-// the output mesh, and the editor draws base-minus-replaced plus the patch, so a live
-// update costs the size of the text region, not of the model.
+// The result of building text: an overlay on the untouched base mesh (docs/ARCHITECTURE.md,
+// "The data"). It names the base faces it replaces and brings new vertices and faces;
+// applying it gives the output mesh, and the editor draws base-minus-replaced plus the
+// patch, so a live update costs the size of the text region, not of the model.
 #pragma once
 
 #include <array>

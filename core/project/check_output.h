@@ -1,7 +1,7 @@
-// The closed / manifold / oriented check of a built mesh (issue 5 item 4, "checked by the
-// code and reported"). It works on the plain triangle list, not on OpenMesh's halfedges, so
-// it also sees what a halfedge structure could not hold: an edge used by three faces, or
-// twice in the same direction.
+// The closed / manifold / oriented check of a built mesh, reported in `Report::output`. It
+// works on the plain triangle list, not on OpenMesh's halfedges, so it also sees what a
+// halfedge structure could not hold: an edge used by three faces, or twice in the same
+// direction.
 #pragma once
 
 #include <array>

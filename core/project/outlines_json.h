@@ -1,6 +1,6 @@
-// The mapped outlines as JSON (`--outlines OUT.json`, issue 4 item 8; keys in docs/CLI.md
-// "emboss"): per glyph its character, origin, frame (T, N, n), start arc length, shift, box
-// corners, and each contour's points (xyz, face, barycentrics) with its winding sign.
+// The mapped outlines as JSON (`--outlines OUT.json`; keys in docs/CLI.md "emboss"): per
+// glyph its character, origin, frame (T, N, n), start arc length, shift, box corners, and
+// each contour's points (xyz, face, barycentrics) with its winding sign.
 #pragma once
 
 #include <vector>

@@ -1,7 +1,8 @@
-// The one-call pipeline (DESIGN.md §2–3): project items on a mesh -> snapped curve points ->
-// placement curve (core/curve) -> shaped run (core/font) -> mapped outlines (core/layout) ->
-// cut, label and build (core/cut, core/patch) -> one TextPatch on the untouched base and,
-// optionally, the output mesh, with a Report in the GeoText paper's columns.
+// The one-call pipeline (docs/ARCHITECTURE.md, "The pipeline"): project items on a mesh ->
+// snapped curve points -> placement curve (core/curve) -> shaped run (core/font) -> mapped
+// outlines (core/layout) -> cut, label and build (core/cut, core/patch) -> one TextPatch on
+// the untouched base and, optionally, the output mesh, with a Report in the GeoText paper's
+// columns.
 // The editor calls it on every edit, so the per-mesh state (PipelineMesh) and the loaded
 // fonts (FontCache) are built once and passed in.
 #pragma once

@@ -1,4 +1,4 @@
-// The project document, version 1 (DESIGN.md §6; docs/CLI.md "project file"): a mesh and
+// The project document, version 1 (docs/CLI.md "project file"): a mesh and
 // the text items placed on it. The editor saves it, `geotext build` rebuilds it headless.
 // Loading checks every field and names the one that is wrong; keys this version does not
 // know are kept, per object, and written back on save.

@@ -1,4 +1,4 @@
-// What one pipeline run did (DESIGN.md §3 `Report`; issue 5 item 7): milliseconds per stage
+// What one pipeline run did (docs/ARCHITECTURE.md, "The data"): milliseconds per stage
 // in the GeoText paper's columns (Tables 3–6: outline mapping, curve generation, text
 // generation, self-intersection, collision, total), counts, per-glyph shifts, curve point
 // snap distances, warnings and the closed/manifold check of the output. The CLI writes it

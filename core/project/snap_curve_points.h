@@ -1,8 +1,9 @@
 // Turns the curve points a user gave (project face/bary/position, or bare X,Y,Z from the
 // CLI) into SurfacePoints on the current mesh. A stored face/bary is trusted only when it
 // fits this mesh: the face exists, the barycentrics sum to 1, and they evaluate to within a
-// tolerance of the stored position; otherwise the point re-snaps from its position
-// (DESIGN.md §6: a project survives a re-exported mesh). Every distance is reported.
+// tolerance of the stored position; otherwise the point re-snaps from its position (so a
+// project survives a re-exported mesh; docs/CLI.md "project file"). Every distance is
+// reported.
 #pragma once
 
 #include <functional>

@@ -1,5 +1,5 @@
-// `geotext build PROJECT.json` (DESIGN.md §5–6): rebuilds a saved project headless with the
-// same one-call pipeline the editor uses (core/project/pipeline.h).
+// `geotext build PROJECT.json` (docs/CLI.md "build"): rebuilds a saved project headless
+// with the same one-call pipeline the editor uses (core/project/pipeline.h).
 #include <cstdio>
 
 #include "core/base/errors.h"

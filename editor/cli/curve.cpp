@@ -1,6 +1,6 @@
-// `geotext curve`: the placement curve through clicked points (issue 3 item 7), printed as
-// its samples with arc length, frame and geodesic curvature, so core/curve can be inspected
-// without the rest of the pipeline.
+// `geotext curve`: the placement curve through clicked points, printed as its samples with
+// arc length, frame and geodesic curvature, so core/curve can be inspected without the rest
+// of the pipeline.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,7 @@
-// `geotext emboss` (DESIGN.md §5): text along a curve of clicked points, built headless.
-// The one-call pipeline does the work (core/project/pipeline.h); this file reads options
-// into a ProjectItem and writes the outputs all or nothing (core/project/write_outputs.h).
+// `geotext emboss` (docs/CLI.md "emboss"): text along a curve of clicked points, built
+// headless. The one-call pipeline does the work (core/project/pipeline.h); this file reads
+// options into a ProjectItem and writes the outputs all or nothing
+// (core/project/write_outputs.h).
 #include <cstdio>
 
 #include "core/base/errors.h"

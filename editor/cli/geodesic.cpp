@@ -1,4 +1,4 @@
-// `geotext geodesic trace|path`: the geodesic toolkit from the command line (issue 3 item 7):
+// `geotext geodesic trace|path`: the geodesic toolkit from the command line:
 // a straightest geodesic (exponential map) from a point, or the shortest geodesic between
 // two points, printed with every edge crossing so core/geodesic can be checked headless.
 #include <cmath>

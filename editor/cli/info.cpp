@@ -1,5 +1,5 @@
 // `geotext info MESH [--json]`: counts, topology and geometry of a mesh file, including
-// what the loader had to repair (DESIGN.md §5, issue 2 item 5).
+// what the loader had to repair (docs/CLI.md "info").
 #include <cstdio>
 #include <nlohmann/json.hpp>
 

@@ -1,6 +1,6 @@
-// `geotext layout`: text laid out on the surface along a curve (issue 4 item 8), without
-// cutting it in: the mapped outlines go to --outlines OUT.json, per-stage timings and counts
-// to --report R.json. Both files are written atomically.
+// `geotext layout`: text laid out on the surface along a curve, without cutting it in: the
+// mapped outlines go to --outlines OUT.json, per-stage timings and counts to --report
+// R.json. Both files are written atomically.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>

@@ -1,5 +1,5 @@
 // `geotext make-mesh SHAPE [options] --out OUT`: the procedural test shapes of
-// core/mesh/make_shapes.h as files (issue 2 item 6).
+// core/mesh/make_shapes.h as files.
 #include <cstdio>
 #include <optional>
 #include <string>

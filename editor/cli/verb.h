@@ -1,4 +1,4 @@
-// The CLI verbs of DESIGN.md §5. Each verb lives in its own file under editor/cli and
+// The CLI verbs (docs/CLI.md). Each verb lives in its own file under editor/cli and
 // registers itself with a static GEOTEXT_VERB; main() dispatches on the first argument.
 #pragma once
 

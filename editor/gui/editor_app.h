@@ -1,5 +1,6 @@
-// The interactive editor (issue 6): owns the document, the view state and the GPU buffers,
-// and calls core for everything geometric (DESIGN.md §2: the editor is a thin client).
+// The interactive editor: owns the document, the view state and the GPU buffers, and calls
+// core for everything geometric: it runs the pipeline and draws what the pipeline returns
+// (docs/ARCHITECTURE.md, "The editor's threads").
 // editor_app.cpp: loading, per-frame update, overlay, input; editor_panels.cpp: the ImGui
 // windows; editor_files.cpp: open / save / export / screenshots / recent files.
 #pragma once

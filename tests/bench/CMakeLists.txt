@@ -1,7 +1,7 @@
 # Google Benchmark programs: one per *_bench.cpp. Results go to docs/BENCHMARKS.md.
 find_package(benchmark REQUIRED)
 
-# The paper comparison (issue 7) is its own driver, not a Google Benchmark program: it runs
+# The paper comparison is its own driver, not a Google Benchmark program: it runs
 # the paper's setups, the CGAL Boolean baseline and the scaling series, and writes
 # docs/benchmarks/ (scripts/run_benchmarks.sh). Its helpers are benchmark-only code.
 file(GLOB paper_sources CONFIGURE_DEPENDS
@@ -31,7 +31,7 @@ foreach(src ${bench_sources})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
 
-# The editor's UI-thread work per drag step (issue 6): the GL-free editor logic
+# The editor's UI-thread work per drag step: the GL-free editor logic
 # (editor/app, as in geotext_editor_tests) and the paper benchmark's 346k model.
 if(TARGET editor_drag_bench)
   file(GLOB editor_logic_for_bench CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/editor/app/*.cpp)

@@ -1,4 +1,4 @@
-// The models and text placements of the paper comparison (issue 7; paper Tables 3-6):
+// The models and text placements of the paper comparison (paper Tables 3-6):
 // which mesh each benchmark row runs on, how it is made (bundled, ../shared/meshes, or
 // generated when those are absent), and where the placement curve goes. Every choice is
 // deterministic, so two runs of the benchmark time exactly the same work.

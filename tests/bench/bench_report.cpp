@@ -14,7 +14,7 @@ namespace {
 
 using nlohmann::json;
 
-// The paper's own numbers as issue 7 quotes them (i9-14900K), keyed by our row.
+// The paper's own reported times (GeoText paper; i9-14900K), keyed by our row.
 struct PaperNumber {
   const char* model_prefix;  // our model row whose setup matches the paper's
   const char* text;
@@ -252,7 +252,8 @@ ReportText make_report(const json& results, const std::string& png_path, const s
     for (const json& m : results["models"])
       if (m.value("role", "") == "table") p << line(m, "GeoText", map);
   }
-  p << "\n### Targets (issue 7)\n\nWall-clock median; the CPU time of the same runs in "
+  p << "\n### Targets: time on the large models and speed-up over the Boolean baseline"
+       "\n\nWall-clock median; the CPU time of the same runs in "
        "brackets where it is measured.\n\n| target | measured | |\n|---|---:|---|\n";
   for (const json& t : results["targets"]) {
     const std::string w = t.value("what", "");
@@ -321,7 +322,7 @@ ReportText make_report(const json& results, const std::string& png_path, const s
   s << "![stage time against face count, log-log](" << png_link << ")\n\n"
     << "Left: the far-component series, the bunny alone and then with an icosphere of "
        "5k to 1.3M faces ten bunny diagonals away (the text region is identical in every "
-       "row, so any growth is work that depends on the mesh size: DESIGN.md §7). Right: the "
+       "row, so any growth is work that depends on the mesh size). Right: the "
        "table models (different shapes and densities; denser meshes put more faces under "
        "the same text, so the cut and build stages grow with the local density there, not "
        "with the mesh size). Slope of the least-squares line through log10(ms) against "

@@ -13,7 +13,7 @@
 namespace geotext::bench {
 
 // Least-squares slope of log10(ms) against log10(faces) for each stage of each series,
-// and the target checks (issue 7), added to `results` under "fits" and "targets".
+// and the performance target checks, added to `results` under "fits" and "targets".
 void add_fits_and_targets(nlohmann::json& results);
 
 struct ReportText {

@@ -1,4 +1,4 @@
-// One model's share of the paper comparison (issue 7): builds the model, times the GeoText
+// One model's share of the paper comparison: builds the model, times the GeoText
 // pipeline (run_pipeline, core/project) on every text of the model in static and dynamic
 // mapping, then the CGAL Boolean baseline on the same text, size and depth, and measures
 // the peak resident memory of each row. Runs in its own process (paper_bench --worker), so

@@ -1,4 +1,4 @@
-// The Boolean baseline of the paper's Fig. 17 (issue 7, item 2), for the benchmarks only:
+// The Boolean baseline of the paper's Fig. 17, for the benchmarks only:
 // the classic way to put text on a model is to build the text as a flat extruded solid
 // and merge it with the model by a mesh Boolean. Here: glyph outlines flattened ->
 // CGAL constrained Delaunay triangulation of each glyph's nonzero-fill region -> a prism

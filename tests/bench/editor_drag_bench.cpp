@@ -1,5 +1,5 @@
 // The editor's UI-thread work per step of a curve-point drag on a ~350k-face model
-// (issue 6: "on a 350k-face model the layout preview keeps up with the mouse"). One
+// (the layout preview must keep up with the mouse on a 350k-face model). One
 // iteration is one mouse move of the drag, doing what EditorApp::frame() does on the UI
 // thread without GL: the cursor ray and Embree pick, the move-point edit on the document
 // (inside the drag's gesture), the layout preview (LivePreview: snap, placement curve,

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The interactive half of the editor drag benchmark (issue 6, docs/BENCHMARKS.md "Editor:
+# The interactive half of the editor drag benchmark (docs/BENCHMARKS.md "Editor:
 # live preview on 350k faces"): under Xvfb, opens the editor on the 346k armadillo
 # (../shared/meshes/armadillo_43k.ply split 1-to-4 once, as in the paper benchmark; a
 # 327,680-face icosphere from `geotext make-mesh` when the shared meshes are absent), takes a

@@ -1,4 +1,4 @@
-// Geodesic toolkit benchmarks (issue 3): straightest-geodesic trace and local shortest path
+// Geodesic toolkit benchmarks: straightest-geodesic trace and local shortest path
 // at 1 %, 5 % and 20 % of the bounding-box diagonal on icospheres of ~20k, ~330k and ~1.3M
 // faces. Cost must follow the path's length, not the mesh size. Results: docs/BENCHMARKS.md.
 #include <benchmark/benchmark.h>

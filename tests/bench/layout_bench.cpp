@@ -1,4 +1,4 @@
-// Layout benchmark (issue 4): 'B' and "GeoText", static and dynamic mapping (control point
+// Layout benchmark: 'B' and "GeoText", static and dynamic mapping (control point
 // mapping + geodesic outlines + self-intersection and collision avoidance), on a ~16k and a
 // ~350k-face mesh, in the paper's columns. The placement curve is built once, outside the
 // timed loop, and measured on its own. Results: docs/BENCHMARKS.md, section "Layout".

@@ -1,4 +1,4 @@
-// paper_bench: the paper comparison of issue 7 in one program (run it through
+// paper_bench: the paper comparison in one program (run it through
 // scripts/run_benchmarks.sh). It runs every model of bench_models.h in its own worker
 // process (this program with --worker), collects their JSON, fits the scaling slopes,
 // and writes docs/benchmarks/results.json, results.md, scaling.gp (the plot's gnuplot
@@ -51,7 +51,7 @@ struct Args {
 const char* kHelp =
     "usage: paper_bench [--out DIR] [--doc FILE | --no-doc] [--runs N] [--baseline-runs N]\n"
     "                   [--quick] [--only MODEL,MODEL] [--command TEXT] [--commit SHA]\n"
-    "Runs the paper comparison (issue 7): GeoText on the paper's setups, the CGAL Boolean\n"
+    "Runs the paper comparison: GeoText on the paper's setups, the CGAL Boolean\n"
     "baseline and the far-component scaling series; writes DIR/results.json, results.md and\n"
     "scaling.gp (run gnuplot on it for scaling.png) and splices its sections into FILE.\n"
     "  --out DIR            output folder (default docs/benchmarks)\n"

@@ -1,5 +1,5 @@
 // `geotext emboss` end to end: every output format, the report, outlines and project files,
-// text-only, and the bad inputs of issue 5 (each one message, exit 1, no output left).
+// text-only, and the bad inputs (each one message, exit 1, no output left).
 #include <gtest/gtest.h>
 
 #include <fstream>

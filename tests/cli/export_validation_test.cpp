@@ -1,5 +1,5 @@
-// External validators on `geotext emboss` outputs (issue 5 tests): the GLB and glTF pass
-// Khronos' glTF-Validator with 0 errors, the STL passes admesh with nothing to repair.
+// External validators on `geotext emboss` outputs: the GLB and glTF pass Khronos'
+// glTF-Validator with 0 errors, the STL passes admesh with nothing to repair.
 // Tools are optional; each test skips cleanly without its tool:
 //   glTF-Validator: node plus the npm package `gltf-validator`, found at
 //     $GEOTEXT_GLTF_VALIDATOR (the package folder), else

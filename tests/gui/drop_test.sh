@@ -1,10 +1,10 @@
 #!/bin/bash
-# Drag-and-drop by real input (issue 6, "open a mesh ... by drag-and-drop"): under Xvfb the
-# editor shows the bunny; the pointer moves over the 3D view and xhelper.py drops
-# "my sphere.obj" there as a file manager would (XDND: Enter, Position, Status, Drop, the
-# XdndSelection request for text/uri-list, Finished; the name's space goes %20-escaped).
-# With unsaved work the editor asks first (Esc: stay, N: open anyway); then it must open
-# the sphere: a click lands on it, and the recovery file names the sphere as its mesh.
+# Opening a mesh by drag-and-drop, by real input: under Xvfb the editor shows the bunny; the
+# pointer moves over the 3D view and xhelper.py drops "my sphere.obj" there as a file
+# manager would (XDND: Enter, Position, Status, Drop, the XdndSelection request for
+# text/uri-list, Finished; the name's space goes %20-escaped). With unsaved work the editor
+# asks first (Esc: stay, N: open anyway); then it must open the sphere: a click lands on it,
+# and the recovery file names the sphere as its mesh.
 # Usage: drop_test.sh PATH/TO/geotext. Exits 77 (skipped) without xvfb-run, xdotool or
 # python3-xlib. GEOTEXT_TEST_SHOTS=DIR keeps a screenshot of each step.
 set -u

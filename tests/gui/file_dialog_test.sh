@@ -1,11 +1,10 @@
 #!/bin/bash
-# File > Open by real input (issue 6: "a File menu (an ImGui file browser with path field
-# and extension filter)"): under Xvfb, on the bunny, File > Open..., type a folder into the
-# path field (Enter goes there), switch the extension filter to "All files" (the .txt
-# then lists before the sphere, so the sphere's row only holds it when the filter
-# worked), click the sphere's row, Open. Then Ctrl+O and type a full file name (with a
-# space) + Enter, answering N to the unsaved-changes question. Each opened mesh takes a
-# click; the recovery file names it.
+# File > Open by real input (the ImGui file browser's path field and extension filter):
+# under Xvfb, on the bunny, File > Open..., type a folder into the path field (Enter goes
+# there), switch the extension filter to "All files" (the .txt then lists before the sphere,
+# so the sphere's row only holds it when the filter worked), click the sphere's row, Open.
+# Then Ctrl+O and type a full file name (with a space) + Enter, answering N to the
+# unsaved-changes question. Each opened mesh takes a click; the recovery file names it.
 # Usage: file_dialog_test.sh PATH/TO/geotext. Exits 77 (skipped) without xvfb-run, xdotool
 # or python3-xlib. GEOTEXT_TEST_SHOTS=DIR keeps a screenshot of each step.
 set -u

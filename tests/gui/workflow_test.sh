@@ -1,10 +1,10 @@
 #!/bin/bash
-# Issue 6's user workflow by real input (XTEST through xdotool, under Xvfb): open the bunny,
-# click a 4-point curve, type "GeoText", choose Liberation Serif in the font combo's search,
-# drag the Offset slider from engraved to embossed, drag a curve point, Ctrl+Z, save the
-# project through the file browser (Ctrl+S), export a GLB through File > Export..., quit;
-# then check the files from outside (the GLB with Khronos' glTF-Validator when installed)
-# and reopen the project in the editor.
+# The editor's whole user workflow by real input (XTEST through xdotool, under Xvfb): open
+# the bunny, click a 4-point curve, type "GeoText", choose Liberation Serif in the font
+# combo's search, drag the Offset slider from engraved to embossed, drag a curve point,
+# Ctrl+Z, save the project through the file browser (Ctrl+S), export a GLB through File >
+# Export..., quit; then check the files from outside (the GLB with Khronos' glTF-Validator
+# when installed) and reopen the project in the editor.
 # Usage: workflow_test.sh PATH/TO/geotext. Exits 77 (skipped) without xvfb-run, xdotool or
 # python3-xlib. GEOTEXT_TEST_SHOTS=DIR keeps a screenshot of each step.
 set -u

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Real-input test of the editor (issue 6): under Xvfb, open the editor on a generated
+# Real-input test of the editor: under Xvfb, open the editor on a generated
 # sphere, click three points on the model with xdotool, quit without saving; the recovery
 # file must then hold one text item whose curve has three points on the sphere.
 # Usage: xdotool_test.sh PATH/TO/geotext. Exits 77 (skipped) without xvfb-run or xdotool.

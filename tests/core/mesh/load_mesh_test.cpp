@@ -197,7 +197,7 @@ TEST_F(LoadMesh, UnreferencedVerticesAreLeftOutAndReported) {
   EXPECT_EQ(m.report.unreferenced_vertices, 1);
 }
 
-// ---- every bad input of issue 2 item 4 -------------------------------------------------
+// ---- bad input: missing, empty, truncated or malformed files -------------------------
 
 TEST_F(LoadMesh, MissingFileDirectoryAndEmptyFile) {
   EXPECT_CONTAINS(load_error(dir_ / "nope.obj"), "nope.obj: no such file");

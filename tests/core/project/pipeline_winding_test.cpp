@@ -1,6 +1,6 @@
 // Outlines whose winding contradicts itself are refused with an InputError naming the item
-// and the glyph; self-crossing outlines, which the nonzero rule fills into a closed solid
-// (DESIGN.md §4), are built with a warning.
+// and the glyph; self-crossing outlines, which the nonzero winding rule fills into a closed
+// solid, are built with a warning.
 #include <gtest/gtest.h>
 
 #include <string>
