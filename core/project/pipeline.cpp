@@ -15,7 +15,7 @@
 #include "core/font/shape_text.h"
 #include "core/layout/layout_text.h"
 #include "core/project/check_output.h"
-#include "core/project/merge_patches.h"
+#include "core/patch/merge_patches.h"
 #include "core/project/snap_curve_points.h"
 
 namespace geotext {

@@ -7,7 +7,6 @@
 
 #include "core/base/errors.h"
 #include "core/mesh/make_shapes.h"
-#include "core/project/check_output.h"
 
 namespace geotext {
 namespace {

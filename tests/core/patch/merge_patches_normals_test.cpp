@@ -4,7 +4,7 @@
 
 #include "core/patch/build_text.h"
 #include "core/mesh/make_shapes.h"
-#include "core/project/merge_patches.h"
+#include "core/patch/merge_patches.h"
 #include "tests/core/cut/contour_fixture.h"
 
 namespace geotext {

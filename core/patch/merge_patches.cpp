@@ -1,4 +1,4 @@
-#include "core/project/merge_patches.h"
+#include "core/patch/merge_patches.h"
 
 #include <algorithm>
 #include <string>
