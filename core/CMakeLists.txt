@@ -1,6 +1,7 @@
 # One static library per pipeline stage (docs/ARCHITECTURE.md, "The parts"). A stage links
-# only the stages above it, so a wrong-way include fails to link instead of slipping in. No
-# GL, GLFW or ImGui include path is ever added here.
+# only the stages its sources include, all of them above it in that list; the ctest
+# core.stage_wall (tests/core/stage_wall_test.sh) fails on an include of a later stage. No
+# GL, GLFW or ImGui include path is ever added here, and that test fails on such a header.
 
 function(geotext_stage name)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
@@ -26,8 +27,8 @@ geotext_stage(font     DEPS geotext_base Freetype::Freetype PkgConfig::HARFBUZZ 
 geotext_stage(layout   DEPS geotext_curve geotext_font CGAL::CGAL)
 geotext_stage(cut      DEPS geotext_layout CGAL::CGAL)
 geotext_stage(patch    DEPS geotext_cut)
-geotext_stage(export   DEPS geotext_patch TinyGLTF::TinyGLTF)
-geotext_stage(project  DEPS geotext_export)
+geotext_stage(export   DEPS geotext_mesh TinyGLTF::TinyGLTF)
+geotext_stage(project  DEPS geotext_patch geotext_export)
 
 # Everything in core, for the editor, the CLI and the tests.
 add_library(geotext_core INTERFACE)

@@ -38,6 +38,11 @@ geotext_test_suite(geotext_editor_tests editor)
 if(TARGET geotext_editor_tests)
   target_sources(geotext_editor_tests PRIVATE ${editor_logic})
 endif()
+# The wall around core: no GL / GLFW / ImGui header in core, and no stage including a later
+# one (tests/core/stage_wall_test.sh reads the order from docs/ARCHITECTURE.md).
+add_test(NAME core.stage_wall
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core/stage_wall_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(core.stage_wall PROPERTIES TIMEOUT 60)
 # The independent judge of output solids (tests/tools/check_solid.cpp): CGAL only, no
 # GeoText code, so what it says about GeoText's files does not rest on GeoText's own checks.
 add_executable(geotext_check_solid ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_solid.cpp)
