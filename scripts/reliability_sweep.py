@@ -51,7 +51,9 @@ except ImportError:
     sys.exit(77)
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SHARED_MESHES = os.path.join(os.path.dirname(REPO), "shared", "meshes")
+# The scanned test meshes: $GEOTEXT_TEST_MESHES, else ../shared/meshes beside the checkout.
+TEST_MESHES = (os.environ.get("GEOTEXT_TEST_MESHES") or
+               os.path.join(os.path.dirname(REPO), "shared", "meshes"))
 
 # Procedural inputs (`geotext make-mesh`, docs/CLI.md): name -> make-mesh arguments.
 SHAPES = {
@@ -438,7 +440,8 @@ def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--meshes", nargs="*", default=None,
-                   help="mesh files (default: every *.ply in ../shared/meshes)")
+                   help="mesh files (default: every *.ply in $GEOTEXT_TEST_MESHES, else in "
+                        "../shared/meshes beside the checkout; none when that folder is absent)")
     p.add_argument("--shapes", default=",".join(SHAPES),
                    help="procedural shapes to add, comma-separated, or 'none' (default: all of %s)"
                         % ",".join(SHAPES))
@@ -488,8 +491,10 @@ def parse_args(argv):
 def load_surfaces(args, work_root):
     files = args.meshes
     if files is None:
-        files = sorted(os.path.join(SHARED_MESHES, f) for f in os.listdir(SHARED_MESHES)
-                       if f.endswith(".ply")) if os.path.isdir(SHARED_MESHES) else []
+        files = sorted(os.path.join(TEST_MESHES, f) for f in os.listdir(TEST_MESHES)
+                       if f.endswith(".ply")) if os.path.isdir(TEST_MESHES) else []
+        if not files:
+            print("no test meshes in %s: procedural shapes only" % TEST_MESHES)
     named = [(os.path.splitext(os.path.basename(f))[0], os.path.abspath(f)) for f in files]
     shape_dir = os.path.join(args.out_dir, "shapes") if args.out_dir else work_root
     os.makedirs(shape_dir, exist_ok=True)

@@ -9,7 +9,6 @@ target_link_libraries(geotext_test_support PUBLIC geotext_core GTest::gtest geot
 target_include_directories(geotext_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(geotext_test_support PUBLIC
   GEOTEXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GEOTEXT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
   GEOTEXT_BINARY="$<TARGET_FILE:geotext>"
   GEOTEXT_WITH_EDITOR=$<BOOL:${GEOTEXT_BUILD_EDITOR}>)
 

@@ -13,7 +13,7 @@ namespace geotext::bench {
 namespace {
 
 bool have_shared(const char* file) {
-  const auto dir = test::shared_meshes_dir();
+  const auto dir = test::test_meshes_dir();
   return !dir.empty() && std::filesystem::exists(dir / file);
 }
 
@@ -119,7 +119,7 @@ std::vector<ModelSpec> benchmark_models(bool quick) {
 BenchModel make_bench_model(const std::string& name) {
   BenchModel m;
   m.name = name;
-  const auto shared = test::shared_meshes_dir();
+  const auto shared = test::test_meshes_dir();
   if (name == "box_3k") {
     m.mesh = make_box({{2, 2, 2}, 16});
     m.source = "make_box 2x2x2, 16x16 quads per side";

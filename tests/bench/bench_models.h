@@ -1,7 +1,8 @@
-// The models and text placements of the paper comparison (paper Tables 3-6):
-// which mesh each benchmark row runs on, how it is made (bundled, ../shared/meshes, or
-// generated when those are absent), and where the placement curve goes. Every choice is
-// deterministic, so two runs of the benchmark time exactly the same work.
+// The models and text placements of the paper comparison (paper Tables 3-6): which mesh
+// each benchmark row runs on, how it is made (bundled, the test meshes of
+// GEOTEXT_TEST_MESHES, or generated when those are absent), and where the placement curve
+// goes. Every choice is deterministic, so two runs of the benchmark time exactly the same
+// work.
 #pragma once
 
 #include <string>
@@ -38,7 +39,7 @@ struct Placement {
 struct BenchModel {
   std::string name;
   std::string source;        // how it was made, for the tables ("assets/bunny.ply", ...)
-  bool fallback = false;     // a generated stand-in for a missing ../shared mesh
+  bool fallback = false;     // a generated stand-in for a missing test mesh
   Mesh mesh;
   Placement placement;
 };

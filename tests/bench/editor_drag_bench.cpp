@@ -7,7 +7,7 @@
 // The GPU upload of those lines and the draw are not here (the interactive frame log is:
 // GEOTEXT_FRAME_LOG). Results: docs/BENCHMARKS.md, "Editor: live preview on 350k faces".
 //
-// The model is the 346k armadillo of the paper benchmark (../shared/meshes/armadillo_43k.ply
+// The model is the 346k armadillo of the paper benchmark (armadillo_43k.ply of the test meshes
 // split once) when present, else a noisy icosphere of 327,680 faces. The cursor moves the
 // middle of three curve points of "GeoText" along a small ellipse on screen (60 steps,
 // 1600x1000 view framed on the model), so every step moves the point to a new surface spot.
@@ -50,7 +50,7 @@ const DragScene& scene() {
   static std::unique_ptr<DragScene> s;
   if (s) return *s;
   s = std::make_unique<DragScene>();
-  const bool arm = std::filesystem::exists(test::shared_meshes_dir() / "armadillo_43k.ply");
+  const bool arm = std::filesystem::exists(test::test_meshes_dir() / "armadillo_43k.ply");
   bench::BenchModel m = bench::make_bench_model(arm ? "armadillo_346k" : "noisy_sphere_328k");
   s->model = m.name;
   s->mesh = make_pipeline_mesh(std::move(m.mesh), m.name);

@@ -1,8 +1,9 @@
 #!/bin/bash
 # The interactive half of the editor drag benchmark (docs/BENCHMARKS.md "Editor:
 # live preview on 350k faces"): under Xvfb, opens the editor on the 346k armadillo
-# (../shared/meshes/armadillo_43k.ply split 1-to-4 once, as in the paper benchmark; a
-# 327,680-face icosphere from `geotext make-mesh` when the shared meshes are absent), takes a
+# (armadillo_43k.ply of the test meshes, $GEOTEXT_TEST_MESHES or else ../shared/meshes beside
+# the checkout, split 1-to-4 once as in the paper benchmark; a 327,680-face icosphere from
+# `geotext make-mesh` when that file is absent), takes a
 # screenshot while it loads, clicks three curve points, then drags the middle one with
 # xdotool (mousedown, STEPS mousemoves, mouseup) and quits. The editor writes its frame log
 # (GEOTEXT_FRAME_LOG) and the summary is printed: per-frame milliseconds of the UI thread
@@ -18,7 +19,7 @@ mkdir -p "$out"
 out=$(cd "$out" && pwd)
 export GEOTEXT_RECOVERY_FILE="$out/recovery.json"
 rm -f "$GEOTEXT_RECOVERY_FILE"
-shared="$here/../../../shared/meshes/armadillo_43k.ply"
+shared="${GEOTEXT_TEST_MESHES:-$here/../../../shared/meshes}/armadillo_43k.ply"
 model="$out/model_350k.ply"
 if [ ! -f "$model" ]; then
   if [ -f "$shared" ]; then

@@ -14,8 +14,14 @@ namespace geotext::test {
 std::filesystem::path source_dir() { return GEOTEXT_SOURCE_DIR; }
 std::filesystem::path assets_dir() { return source_dir() / "assets"; }
 
-std::filesystem::path shared_meshes_dir() {
-  std::filesystem::path p = GEOTEXT_SHARED_MESHES;
+std::filesystem::path test_meshes_location() {
+  const char* env = std::getenv("GEOTEXT_TEST_MESHES");
+  if (env && *env) return env;
+  return source_dir().parent_path() / "shared" / "meshes";
+}
+
+std::filesystem::path test_meshes_dir() {
+  std::filesystem::path p = test_meshes_location();
   std::error_code ec;
   return std::filesystem::is_directory(p, ec) ? p : std::filesystem::path();
 }

@@ -118,9 +118,9 @@ TEST(SurfaceQuery, RayHitsKnownFaceOnBunny) {
 }
 
 TEST(SurfaceQuery, RayHitsKnownFaceOnSharedScan) {
-  auto dir = test::shared_meshes_dir();
+  auto dir = test::test_meshes_dir();
   if (dir.empty() || !std::filesystem::exists(dir / "dragon_10k.ply"))
-    GTEST_SKIP() << "no shared meshes";
+    GTEST_SKIP() << "no dragon_10k.ply in " << test::test_meshes_location();
   Mesh mesh;
   ASSERT_TRUE(OpenMesh::IO::read_mesh(mesh, (dir / "dragon_10k.ply").string()));
   check_rays_hit_their_face(mesh, 150, 1e-5, 0.9);

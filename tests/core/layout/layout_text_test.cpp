@@ -280,8 +280,8 @@ TEST(LayoutText, BunnyContoursClosedAndConnected) {
 }
 
 TEST(LayoutText, SharedScansContoursClosedAndConnected) {
-  const auto dir = test::shared_meshes_dir();
-  if (dir.empty()) GTEST_SKIP() << "no ../shared/meshes";
+  const auto dir = test::test_meshes_dir();
+  if (dir.empty()) GTEST_SKIP() << "no test meshes at " << test::test_meshes_location();
   for (const char* name : {"dragon_10k.ply", "hand_38k.ply", "armadillo_43k.ply"})
     if (std::filesystem::exists(dir / name)) expect_closed_connected_layout(dir / name);
 }

@@ -44,8 +44,9 @@ Mesh read_raw(const std::filesystem::path& path) {
 }
 
 TEST(PipelineDegenerateMesh, TextAcrossTheHandsCoincidentVerticesIsBuiltOrRefused) {
-  const auto dir = test::shared_meshes_dir();
-  if (dir.empty() || !std::filesystem::exists(dir / "hand_38k.ply")) GTEST_SKIP() << "no shared hand_38k.ply";
+  const auto dir = test::test_meshes_dir();
+  if (dir.empty() || !std::filesystem::exists(dir / "hand_38k.ply"))
+    GTEST_SKIP() << "no hand_38k.ply in " << test::test_meshes_location();
   Mesh mesh = read_raw(dir / "hand_38k.ply");
 
   // Find the defect: vertices at one position, faces of zero area.
