@@ -2,20 +2,11 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <numeric>
+
+#include "core/base/union_find.h"
 
 namespace geotext {
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void join(int a, int b) { parent[find(a)] = find(b); }
-};
 
 struct EdgeUse {
   int lo, hi;       // vertex ids, lo < hi
@@ -56,10 +47,10 @@ TopologyCheck check_topology(const std::vector<std::array<int, 3>>& triangles, i
     int forward = 0;
     for (size_t k = i; k < j; ++k) forward += uses[k].forward;
     if (n == 2 && forward != 1) ++c.misoriented_edges;
-    for (size_t k = i + 1; k < j; ++k) pieces.join(uses[i].face, uses[k].face);
+    for (size_t k = i + 1; k < j; ++k) pieces.unite(uses[i].face, uses[k].face);
     if (n == 2) {
       for (int v : {uses[i].lo, uses[i].hi})
-        fans.join(corner(uses[i].face, v), corner(uses[i + 1].face, v));
+        fans.unite(corner(uses[i].face, v), corner(uses[i + 1].face, v));
     }
     i = j;
   }
@@ -90,7 +81,7 @@ TopologyCheck check_topology(const Mesh& mesh) {
   for (auto e : mesh.edges()) {
     const auto f0 = mesh.face_handle(e.h0()), f1 = mesh.face_handle(e.h1());
     if (f0.is_valid() && f1.is_valid()) {
-      pieces.join(f0.idx(), f1.idx());
+      pieces.unite(f0.idx(), f1.idx());
       continue;
     }
     if (!f0.is_valid() && !f1.is_valid()) continue;  // a dangling edge: no face, like the list

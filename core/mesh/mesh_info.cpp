@@ -1,17 +1,10 @@
 #include "core/mesh/mesh_info.h"
 
 #include <algorithm>
-#include <numeric>
+
+#include "core/base/union_find.h"
 
 namespace geotext {
-namespace {
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-}  // namespace
 
 MeshInfo compute_mesh_info(const Mesh& mesh, const LoadReport* report) {
   MeshInfo info;
@@ -31,17 +24,15 @@ MeshInfo compute_mesh_info(const Mesh& mesh, const LoadReport* report) {
   info.euler_characteristic = used_vertices - info.edges + info.faces;
 
   // Components over faces, joined across interior edges.
-  std::vector<int> parent(mesh.n_faces());
-  std::iota(parent.begin(), parent.end(), 0);
+  UnionFind pieces(mesh.n_faces());
   for (auto e : mesh.edges()) {
     if (mesh.is_boundary(e)) continue;
-    int a = find_root(parent, mesh.face_handle(mesh.halfedge_handle(e, 0)).idx());
-    int b = find_root(parent, mesh.face_handle(mesh.halfedge_handle(e, 1)).idx());
-    if (a != b) parent[a] = b;
+    pieces.unite(mesh.face_handle(mesh.halfedge_handle(e, 0)).idx(),
+                 mesh.face_handle(mesh.halfedge_handle(e, 1)).idx());
   }
   std::vector<int> comp_of(mesh.n_faces(), -1), comp_index(mesh.n_faces(), -1);
   for (auto f : mesh.faces()) {
-    int r = find_root(parent, f.idx());
+    int r = pieces.find(f.idx());
     if (comp_index[r] < 0) comp_index[r] = info.components++;
     comp_of[f.idx()] = comp_index[r];
   }
