@@ -1,18 +1,12 @@
 #include "core/project/snap_curve_points.h"
 
 #include <cmath>
-#include <cstdio>
 
 #include "core/base/errors.h"
+#include "core/base/format_number.h"
 
 namespace geotext {
 namespace {
-
-std::string format_length(double d) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", d);
-  return buf;
-}
 
 // Why a stored face/bary cannot be used on this mesh, or "" when it fits.
 std::string mismatch(const MeshGeometry& geom, const ProjectCurvePoint& p, double tolerance,
@@ -31,7 +25,7 @@ std::string mismatch(const MeshGeometry& geom, const ProjectCurvePoint& p, doubl
   Vec3 pos = position(geom, sp);
   double off = glm::length(pos - p.position);
   if (!(off <= tolerance))
-    return "face " + std::to_string(p.face) + " at its barycentrics is " + format_length(off) +
+    return "face " + std::to_string(p.face) + " at its barycentrics is " + format_number(off) +
            " from its stored position (the mesh changed)";
   out = sp;
   out_position = pos;
@@ -61,16 +55,16 @@ SnapCurveResult snap_curve_points(const MeshGeometry& geom, const SurfaceQuery& 
       s.resnapped = true;
       s.reason = why;
       if (!(s.distance <= max_distance))
-        throw InputError(opt.point_name(i) + " (" + format_length(p.position.x) + ", " +
-                         format_length(p.position.y) + ", " + format_length(p.position.z) +
-                         ") is " + format_length(s.distance) +
+        throw InputError(opt.point_name(i) + " (" + format_number(p.position.x) + ", " +
+                         format_number(p.position.y) + ", " + format_number(p.position.z) +
+                         ") is " + format_number(s.distance) +
                          " from the surface, more than " +
-                         format_length(opt.max_distance_fraction * 100) +
-                         " % of the mesh's bounding-box diagonal (" + format_length(diag) +
+                         format_number(opt.max_distance_fraction * 100) +
+                         " % of the mesh's bounding-box diagonal (" + format_number(diag) +
                          "); pick a point on the mesh");
       if (p.face >= 0)
         result.warnings.push_back(opt.point_name(i) + " re-snapped from its position (" + why +
-                                  "), moved " + format_length(s.distance));
+                                  "), moved " + format_number(s.distance));
     }
     result.points.push_back(std::move(s));
   }

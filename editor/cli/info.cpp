@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/errors.h"
+#include "core/base/format_number.h"
 #include "core/mesh/load_mesh.h"
 #include "core/mesh/mesh_info.h"
 #include "editor/cli/verb.h"
@@ -53,12 +54,9 @@ int run_info(Args& args) {
   auto row = [](const char* name, const std::string& value) {
     std::printf("  %-22s %s\n", name, value.c_str());
   };
-  auto num = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.6g", v);
-    return std::string(buf);
+  auto vec = [](const Vec3& v) {
+    return format_number(v.x) + ", " + format_number(v.y) + ", " + format_number(v.z);
   };
-  auto vec = [&](const Vec3& v) { return num(v.x) + ", " + num(v.y) + ", " + num(v.z); };
   row("vertices", std::to_string(i.vertices));
   row("faces", std::to_string(i.faces));
   row("edges", std::to_string(i.edges));
@@ -78,9 +76,9 @@ int run_info(Args& args) {
   row("bbox min", vec(i.bbox.min));
   row("bbox max", vec(i.bbox.max));
   row("bbox size", vec(i.bbox.extent()));
-  row("area", num(i.area));
-  row("volume", i.volume ? num(*i.volume) : "- (not closed)");
-  row("mean edge length", num(i.mean_edge_length));
+  row("area", format_number(i.area));
+  row("volume", i.volume ? format_number(*i.volume) : "- (not closed)");
+  row("mean edge length", format_number(i.mean_edge_length));
   for (const std::string& w : i.warnings) std::printf("  warning: %s\n", w.c_str());
   return 0;
 }
