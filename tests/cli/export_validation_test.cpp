@@ -47,14 +47,6 @@ bool have(const std::string& program) {
   return shell("command -v '" + program + "' >/dev/null").exit_code == 0;
 }
 
-std::string validator_module() {
-  std::string dir = env("GEOTEXT_GLTF_VALIDATOR");
-  if (dir.empty() && !env("GEOTEXT_TOOLS_DIR").empty())
-    dir = env("GEOTEXT_TOOLS_DIR") + "/node_modules/gltf-validator";
-  std::error_code ec;
-  return !dir.empty() && fs::exists(fs::path(dir) / "package.json", ec) ? dir : "";
-}
-
 // Embosses "GeoText" on a closed box and writes OUT in the temp folder.
 fs::path emboss_to(const fs::path& dir, const std::string& out, const std::string& extra = "") {
   save_mesh(dir / "box.ply", make_box({.size = {4, 4, 1}, .subdivisions = 8}));
@@ -67,15 +59,13 @@ fs::path emboss_to(const fs::path& dir, const std::string& out, const std::strin
 }
 
 void expect_valid_gltf(const std::string& name, const std::string& extra) {
-  const std::string module = validator_module();
-  if (!have("node") || module.empty())
+  if (test::gltf_validator_module().empty())
     GTEST_SKIP() << "glTF-Validator not available (set GEOTEXT_GLTF_VALIDATOR or "
                     "GEOTEXT_TOOLS_DIR; see tests/tools/validate_gltf.js)";
   auto dir = test::make_temp_dir("gltf_valid");
   fs::path file = emboss_to(dir, name, extra);
-  Shell v = shell("node '" + (test::source_dir() / "tests/tools/validate_gltf.js").string() +
-                  "' '" + module + "' '" + file.string() + "'");
-  EXPECT_EQ(v.exit_code, 0) << v.out;
+  const test::CommandResult v = test::run_gltf_validator(file);
+  EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
   EXPECT_NE(v.out.find("\"numErrors\": 0"), std::string::npos) << v.out;
   fs::remove_all(dir);
 }

@@ -42,10 +42,11 @@ static std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-CommandResult run_geotext(const std::string& arguments) {
+// Runs a shell command line with stdin from /dev/null, capturing stdout and stderr.
+static CommandResult run_command(const std::string& command) {
   auto dir = make_temp_dir("cmd");
-  std::string cmd = std::string("'") + GEOTEXT_BINARY + "' " + arguments + " >'" +
-                    (dir / "out").string() + "' 2>'" + (dir / "err").string() + "' </dev/null";
+  std::string cmd = command + " >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() +
+                    "' </dev/null";
   int status = std::system(cmd.c_str());
   CommandResult r;
   if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
@@ -53,6 +54,27 @@ CommandResult run_geotext(const std::string& arguments) {
   r.err = slurp(dir / "err");
   std::filesystem::remove_all(dir);
   return r;
+}
+
+CommandResult run_geotext(const std::string& arguments) {
+  return run_command(std::string("'") + GEOTEXT_BINARY + "' " + arguments);
+}
+
+std::filesystem::path gltf_validator_module() {
+  std::filesystem::path dir;
+  if (const char* v = std::getenv("GEOTEXT_GLTF_VALIDATOR"); v && *v) dir = v;
+  else if (const char* t = std::getenv("GEOTEXT_TOOLS_DIR"); t && *t)
+    dir = std::filesystem::path(t) / "node_modules" / "gltf-validator";
+  std::error_code ec;
+  if (dir.empty() || !std::filesystem::exists(dir / "package.json", ec)) return {};
+  if (std::system("command -v node >/dev/null 2>&1") != 0) return {};
+  return dir;
+}
+
+CommandResult run_gltf_validator(const std::filesystem::path& file, bool no_warnings) {
+  return run_command("node '" + (source_dir() / "tests/tools/validate_gltf.js").string() + "' " +
+                     (no_warnings ? "--no-warnings " : "") + "'" +
+                     gltf_validator_module().string() + "' '" + file.string() + "'");
 }
 
 }  // namespace geotext::test

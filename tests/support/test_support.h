@@ -26,4 +26,13 @@ struct CommandResult {
 // Runs the built `geotext` binary with the given argument string (shell-quoted by caller).
 CommandResult run_geotext(const std::string& arguments);
 
+// The installed npm package gltf-validator: $GEOTEXT_GLTF_VALIDATOR (the package folder), else
+// $GEOTEXT_TOOLS_DIR/node_modules/gltf-validator (scripts/test.sh installs it there). Empty
+// when that folder has no package.json or `node` is not on PATH (tests then GTEST_SKIP).
+std::filesystem::path gltf_validator_module();
+// Runs tests/tools/validate_gltf.js with that module on `file`: exit 0 when the file has no
+// errors (no_warnings: and no warnings), 1 when it has, 2 when the validator could not run;
+// `out` holds the validator's JSON report.
+CommandResult run_gltf_validator(const std::filesystem::path& file, bool no_warnings = false);
+
 }  // namespace geotext::test

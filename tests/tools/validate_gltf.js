@@ -1,15 +1,20 @@
 // Runs Khronos' glTF-Validator (npm package `gltf-validator`) on one .gltf/.glb file and
-// prints its report as JSON; exit 0 when the file has no errors, 1 when it has, 2 when the
-// validator could not run. Used by tests/cli/export_validation_test.cpp.
-// Usage: node validate_gltf.js MODULE_DIR FILE
+// prints its report as JSON; exit 0 when the file has no errors (with --no-warnings: and no
+// warnings either), 1 when it has, 2 when the validator could not run. The tests call it
+// through test::run_gltf_validator (tests/support/test_support.h), which finds MODULE_DIR;
+// tests/gui/workflow_test.sh calls it directly.
+// Usage: node validate_gltf.js [--no-warnings] MODULE_DIR FILE
 //   MODULE_DIR: the installed package, e.g. /tmp/geotext-tools/node_modules/gltf-validator
 'use strict';
 const fs = require('fs');
 const path = require('path');
 
-const [moduleDir, file] = process.argv.slice(2);
-if (!moduleDir || !file) {
-  console.error('usage: node validate_gltf.js MODULE_DIR FILE');
+const args = process.argv.slice(2);
+const noWarnings = args[0] === '--no-warnings';
+if (noWarnings) args.shift();
+const [moduleDir, file] = args;
+if (!moduleDir || !file || args.length !== 2) {
+  console.error('usage: node validate_gltf.js [--no-warnings] MODULE_DIR FILE');
   process.exit(2);
 }
 let validator;
@@ -35,7 +40,8 @@ validator
   .then(
     (report) => {
       console.log(JSON.stringify(report, null, 1));
-      process.exit(report.issues.numErrors === 0 ? 0 : 1);
+      const bad = report.issues.numErrors > 0 || (noWarnings && report.issues.numWarnings > 0);
+      process.exit(bad ? 1 : 0);
     },
     (error) => {
       console.error('gltf-validator could not read ' + file + ': ' + error);

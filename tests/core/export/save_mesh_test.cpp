@@ -6,7 +6,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -184,15 +183,12 @@ TEST_F(SaveMesh, TruncatedAndCorruptedFilesNeverCrash) {
   }
 }
 
-// Khronos glTF-Validator through node, when installed (CI installs it; skipped otherwise).
+// Khronos glTF-Validator through node, when installed (scripts/test.sh installs it; skipped
+// otherwise): no errors and no warnings.
 TEST_F(SaveMesh, GltfWithTextPrimitivePassesKhronosValidator) {
-  const fs::path script = test::source_dir() / "tests/core/export/validate_gltf.js";
-  std::string node_path = std::getenv("NODE_PATH") ? std::getenv("NODE_PATH") : "";
-  for (const char* dir : {"/tmp/node_modules", "/tmp/npmwork/node_modules", "/usr/lib/node_modules",
-                          "/usr/local/lib/node_modules"})
-    node_path += std::string(node_path.empty() ? "" : ":") + dir;
-  node_path += ":" + (test::source_dir() / "node_modules").string();
-  if (std::getenv("HOME")) node_path += ":" + std::string(std::getenv("HOME")) + "/node_modules";
+  if (test::gltf_validator_module().empty())
+    GTEST_SKIP() << "glTF-Validator not available (set GEOTEXT_GLTF_VALIDATOR or "
+                    "GEOTEXT_TOOLS_DIR; see tests/tools/validate_gltf.js)";
   Mesh m = make_torus({.major_segments = 24, .minor_segments = 12});
   std::vector<bool> text(m.n_faces(), false);
   for (size_t f = 0; f < m.n_faces(); f += 3) text[f] = true;
@@ -200,14 +196,8 @@ TEST_F(SaveMesh, GltfWithTextPrimitivePassesKhronosValidator) {
     SCOPED_TRACE(file);
     fs::path p = dir_ / file;
     save_mesh(p, m, {.text_faces = std::string(file) == "plain.glb" ? std::vector<bool>{} : text});
-    std::string cmd = "NODE_PATH='" + node_path + "' node '" + script.string() + "' '" +
-                      p.string() + "' > '" + (dir_ / "report.txt").string() + "' 2>&1";
-    int status = std::system(cmd.c_str());
-    int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (code == 77 || code == 127) GTEST_SKIP() << "gltf-validator (npm) or node not installed";
-    std::stringstream report;
-    report << std::ifstream(dir_ / "report.txt").rdbuf();
-    EXPECT_EQ(code, 0) << report.str();
+    const test::CommandResult v = test::run_gltf_validator(p, /*no_warnings=*/true);
+    EXPECT_EQ(v.exit_code, 0) << v.out << v.err;
   }
 }
 
