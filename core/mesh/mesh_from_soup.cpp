@@ -7,6 +7,7 @@
 
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include "core/base/edge_key.h"
 #include "core/base/errors.h"
 #include "core/mesh/triangulate_polygon.h"
 
@@ -62,9 +63,8 @@ int orient_consistently(std::vector<Tri>& tris, int& flipped) {
   slots.reserve(3 * nf);
   for (size_t f = 0; f < nf; ++f)
     for (int s = 0; s < 3; ++s) {
-      uint32_t a = static_cast<uint32_t>(tris[f][s]), b = static_cast<uint32_t>(tris[f][(s + 1) % 3]);
-      if (a > b) std::swap(a, b);
-      slots.push_back({(uint64_t(a) << 32) | b, static_cast<uint32_t>(f), static_cast<uint8_t>(s)});
+      slots.push_back({undirected_edge_key(tris[f][s], tris[f][(s + 1) % 3]),
+                       static_cast<uint32_t>(f), static_cast<uint8_t>(s)});
     }
   std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) {
     return x.key != y.key ? x.key < y.key : x.face < y.face;

@@ -6,6 +6,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/base/edge_key.h"
 #include "core/base/errors.h"
 #include "core/patch/find_intersections.h"
 
@@ -14,10 +15,6 @@ namespace {
 
 using OpenMesh::FaceHandle;
 using OpenMesh::VertexHandle;
-
-uint64_t key(int a, int b) {
-  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
-}
 
 double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c) {
   return glm::dot(a, glm::cross(b, c)) / 6.0;
@@ -46,7 +43,7 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   std::unordered_map<int, std::vector<std::array<int, 3>>> faces_at;
   for (const auto& t : patch.faces)
     for (int k = 0; k < 3; ++k) {
-      ++directed[key(t[k], t[(k + 1) % 3])];
+      ++directed[directed_edge_key(t[k], t[(k + 1) % 3])];
       faces_at[t[k]].push_back({t[k], t[(k + 1) % 3], t[(k + 2) % 3]});
     }
   auto kept_face_with = [&](int a, int b) {  // a kept base face holding directed edge a -> b
@@ -62,7 +59,7 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   for (const auto& [k, c] : directed) {
     int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
     if (c > 1 || kept_face_with(a, b)) ++out.duplicate_edges;
-    auto it = directed.find(key(b, a));
+    auto it = directed.find(directed_edge_key(b, a));
     int opposite = (it == directed.end() ? 0 : it->second) + (kept_face_with(b, a) ? 1 : 0);
     if (opposite == 0 && !base_boundary(b, a)) ++out.open_edges;
   }
@@ -73,7 +70,7 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
         auto g = base.face_handle(base.opposite_halfedge_handle(h));
         if (!g.is_valid() || replaced.count(g.idx())) continue;
         int a = base.from_vertex_handle(h).idx(), b = base.to_vertex_handle(h).idx();
-        if (!directed.count(key(a, b))) ++out.open_edges;
+        if (!directed.count(directed_edge_key(a, b))) ++out.open_edges;
       }
   }
   // Vertex fans: the link of each patch vertex must be one chain or one cycle.
