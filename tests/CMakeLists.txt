@@ -9,7 +9,6 @@ target_link_libraries(geotext_test_support PUBLIC geotext_core GTest::gtest geot
 target_include_directories(geotext_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(geotext_test_support PUBLIC
   GEOTEXT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GEOTEXT_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/meshes"
   GEOTEXT_BINARY="$<TARGET_FILE:geotext>"
   GEOTEXT_WITH_EDITOR=$<BOOL:${GEOTEXT_BUILD_EDITOR}>)
 
@@ -38,6 +37,11 @@ geotext_test_suite(geotext_editor_tests editor)
 if(TARGET geotext_editor_tests)
   target_sources(geotext_editor_tests PRIVATE ${editor_logic})
 endif()
+# The wall around core: no GL / GLFW / ImGui header in core, and no stage including a later
+# one (tests/core/stage_wall_test.sh reads the order from docs/ARCHITECTURE.md).
+add_test(NAME core.stage_wall
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/core/stage_wall_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(core.stage_wall PROPERTIES TIMEOUT 60)
 # The independent judge of output solids (tests/tools/check_solid.cpp): CGAL only, no
 # GeoText code, so what it says about GeoText's files does not rest on GeoText's own checks.
 add_executable(geotext_check_solid ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_solid.cpp)
@@ -76,7 +80,7 @@ if(GEOTEXT_BUILD_EDITOR)
   add_test(NAME gui.xdotool_three_points
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/xdotool_test.sh $<TARGET_FILE:geotext>)
   set_tests_properties(gui.xdotool_three_points PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
-  # Issue 6's whole user workflow by real input (tests/gui/workflow_test.sh says which
+  # The editor's whole user workflow by real input (tests/gui/workflow_test.sh says which
   # steps); slow under a software GL driver on a loaded machine, hence the long timeout.
   add_test(NAME gui.workflow
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/workflow_test.sh $<TARGET_FILE:geotext>)
