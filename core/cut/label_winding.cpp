@@ -10,7 +10,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/base/edge_key.h"
 #include "core/base/errors.h"
+#include "core/base/union_find.h"
 
 namespace geotext {
 namespace {
@@ -18,26 +20,11 @@ namespace {
 using OpenMesh::FaceHandle;
 using OpenMesh::VertexHandle;
 
-uint64_t key(int a, int b) { return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b); }
-
 double face_area(const Mesh& mesh, int f) {
   auto c = face_corners(mesh, FaceHandle(f));
   return 0.5 * glm::length(glm::cross(point(mesh, c[1]) - point(mesh, c[0]),
                                       point(mesh, c[2]) - point(mesh, c[0])));
 }
-
-struct UnionFind {
-  std::vector<int> parent;
-  int make() {
-    parent.push_back(static_cast<int>(parent.size()));
-    return parent.back();
-  }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
-};
 
 }  // namespace
 
@@ -60,13 +47,13 @@ void drop_slivers(TextRegion& out, const std::unordered_map<uint64_t, int>& regi
       area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
       for (int k = 0; k < 3; ++k) {
         const int u = t[k], v = t[(k + 1) % 3];
-        auto it = region_tri.find(key(v, u));
+        auto it = region_tri.find(directed_edge_key(v, u));
         if (it != region_tri.end() && out.inside[it->second]) {
           if (!seen[it->second]) seen[it->second] = 1, piece.push_back(it->second);
           continue;
         }
         perimeter += glm::length(pos(v) - pos(u));
-        auto c = contour_on.find(key(std::min(u, v), std::max(u, v)));
+        auto c = contour_on.find(undirected_edge_key(u, v));
         if (contour < 0 && c != contour_on.end()) contour = c->second;
       }
     }
@@ -91,12 +78,12 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   std::unordered_map<uint64_t, int> contour_on;  // undirected edge -> a contour on it
   std::vector<double> length(ov.contour_count, 0.0);
   for (const auto& s : ov.segments) {
-    ++pieces[key(s.a, s.b)];
-    contour_on[key(std::min(s.a, s.b), std::max(s.a, s.b))] = s.contour;
+    ++pieces[directed_edge_key(s.a, s.b)];
+    contour_on[undirected_edge_key(s.a, s.b)] = s.contour;
     length[s.contour] += glm::length(ov.vertices[s.a].position - ov.vertices[s.b].position);
   }
   auto count = [&](int a, int b) {
-    auto it = pieces.find(key(a, b));
+    auto it = pieces.find(directed_edge_key(a, b));
     return it == pieces.end() ? 0 : it->second;
   };
   auto jump = [&](int a, int b) { return count(a, b) - count(b, a); };
@@ -115,7 +102,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   const int T = static_cast<int>(ov.triangles.size());
   std::unordered_map<uint64_t, int> tri_of_edge;
   for (int i = 0; i < T; ++i)
-    for (int k = 0; k < 3; ++k) tri_of_edge[key(ov.triangles[i].v[k], ov.triangles[i].v[(k + 1) % 3])] = i;
+    for (int k = 0; k < 3; ++k) tri_of_edge[directed_edge_key(ov.triangles[i].v[k], ov.triangles[i].v[(k + 1) % 3])] = i;
 
   // Regions of untouched faces, split at contour pieces; bounded exploration.
   UnionFind uf;
@@ -164,14 +151,14 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     int contour;  // a contour on the shared edge, or -1
   };
   auto contour_at = [&](int a, int b) {
-    auto it = contour_on.find(key(std::min(a, b), std::max(a, b)));
+    auto it = contour_on.find(undirected_edge_key(a, b));
     return it == contour_on.end() ? -1 : it->second;
   };
   std::vector<Link> links;
   for (int i = 0; i < T; ++i) {
     for (int k = 0; k < 3; ++k) {
       int u = ov.triangles[i].v[k], v = ov.triangles[i].v[(k + 1) % 3];
-      auto it = tri_of_edge.find(key(v, u));
+      auto it = tri_of_edge.find(directed_edge_key(v, u));
       if (it != tri_of_edge.end()) {
         if (it->second > i) links.push_back({i, it->second, jump(u, v), contour_at(u, v)});
         continue;
@@ -193,7 +180,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     const CutVertex& ca = ov.vertices[s.a];
     const CutVertex& cb = ov.vertices[s.b];
     if (ca.kind != CutVertexKind::Vertex || cb.kind != CutVertexKind::Vertex) continue;
-    if (!seen_edges.insert(key(std::min(s.a, s.b), std::max(s.a, s.b))).second) continue;
+    if (!seen_edges.insert(undirected_edge_key(s.a, s.b)).second) continue;
     auto h = mesh.find_halfedge(VertexHandle(ca.base_vertex), VertexHandle(cb.base_vertex));
     if (!h.is_valid()) continue;
     auto fl = mesh.face_handle(h), fr = mesh.face_handle(mesh.opposite_halfedge_handle(h));
@@ -358,7 +345,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
 
   std::unordered_map<uint64_t, int> region_tri;
   for (int i = 0; i < R; ++i)
-    for (int k = 0; k < 3; ++k) region_tri[key(out.triangles[i][k], out.triangles[i][(k + 1) % 3])] = i;
+    for (int k = 0; k < 3; ++k) region_tri[directed_edge_key(out.triangles[i][k], out.triangles[i][(k + 1) % 3])] = i;
   if (opt.min_piece_width > 0) drop_slivers(out, region_tri, contours, contour_on, opt.min_piece_width);
   for (int i = 0; i < R; ++i) out.text_triangle_count += out.inside[i];
 
@@ -369,7 +356,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     if (!out.inside[i]) continue;
     for (int k = 0; k < 3; ++k) {
       int u = out.triangles[i][k], v = out.triangles[i][(k + 1) % 3];
-      auto it = region_tri.find(key(v, u));
+      auto it = region_tri.find(directed_edge_key(v, u));
       if (it != region_tri.end() && out.inside[it->second]) continue;
       bool outer = it != region_tri.end();
       if (!outer && out.vertices[u].kind == CutVertexKind::Vertex &&
@@ -383,7 +370,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
       out.boundary_has_outer.push_back(outer);
       vpair.insert(u);
       vpair.insert(v);
-      auto c = contour_on.find(key(std::min(u, v), std::max(u, v)));
+      auto c = contour_on.find(undirected_edge_key(u, v));
       if (c != contour_on.end()) comp_contour[i] = c->second;
     }
   }
@@ -400,7 +387,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
       int i = comp[q];
       if (contour < 0) contour = comp_contour[i];
       for (int k = 0; k < 3; ++k) {
-        auto it = region_tri.find(key(out.triangles[i][(k + 1) % 3], out.triangles[i][k]));
+        auto it = region_tri.find(directed_edge_key(out.triangles[i][(k + 1) % 3], out.triangles[i][k]));
         if (it == region_tri.end() || !out.inside[it->second] || seen[it->second]) continue;
         seen[it->second] = 1;
         comp.push_back(it->second);

@@ -9,9 +9,11 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/base/edge_key.h"
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
 #include "core/base/timing.h"
+#include "core/base/union_find.h"
 #include "core/geodesic/surface_query.h"
 #include "core/patch/check_patch.h"
 #include "core/patch/describe_intersections.h"
@@ -19,20 +21,6 @@
 
 namespace geotext {
 namespace {
-
-uint64_t key(int a, int b) {
-  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
-}
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) { parent[find(a)] = find(b); }
-};
 
 // True when triangle (q0, q1, q2), a copy of (p0, p1, p2), faces the other way (or collapsed).
 bool turned_over(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& q0, const Vec3& q1,
@@ -82,7 +70,7 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
   // vertex stay manifold).
   std::unordered_map<uint64_t, int> tri_of_edge;
   for (int i = 0; i < R; ++i)
-    for (int k = 0; k < 3; ++k) tri_of_edge[key(region.triangles[i][k], region.triangles[i][(k + 1) % 3])] = i;
+    for (int k = 0; k < 3; ++k) tri_of_edge[directed_edge_key(region.triangles[i][k], region.triangles[i][(k + 1) % 3])] = i;
   UnionFind fans(3 * R), pieces(R);
   auto corner = [&](int tri, int vert) {
     const auto& t = region.triangles[tri];
@@ -92,7 +80,7 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
     if (!region.inside[i]) continue;
     for (int k = 0; k < 3; ++k) {
       int u = region.triangles[i][k], v = region.triangles[i][(k + 1) % 3];
-      auto it = tri_of_edge.find(key(v, u));
+      auto it = tri_of_edge.find(directed_edge_key(v, u));
       if (it == tri_of_edge.end() || !region.inside[it->second]) continue;
       int j = it->second;
       fans.unite(corner(i, u), corner(j, u));
