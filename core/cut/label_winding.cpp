@@ -28,13 +28,52 @@ double face_area(const Mesh& mesh, int f) {
 
 }  // namespace
 
-// Pieces of T_F (connected across interior edges) thinner than min_width on average leave
-// T_F (LabelOptions::min_piece_width), each named in a warning.
+// Needle tips of T_F, then pieces of T_F (connected across interior edges) thinner than
+// min_width on average, leave T_F (LabelOptions::min_piece_width), named in warnings.
 void drop_slivers(TextRegion& out, const std::unordered_map<uint64_t, int>& region_tri,
                   const std::vector<const MappedContour*>& contours,
                   const std::unordered_map<uint64_t, int>& contour_on, double min_width) {
   const int R = static_cast<int>(out.triangles.size());
   auto pos = [&](int v) { return out.vertices[v].position; };
+  auto on_boundary = [&](int tri, int k) {  // edge k of a T_F triangle borders no T_F triangle
+    const auto& t = out.triangles[tri];
+    auto it = region_tri.find(directed_edge_key(t[(k + 1) % 3], t[k]));
+    return it == region_tri.end() || !out.inside[it->second];
+  };
+  // Spikes first: a triangle of T_F with two boundary edges that is thinner than min_width
+  // (twice its area over its longest edge) is the end of a needle (an outline running out
+  // and back along itself) or a sliver along the boundary; peeled off, tip first, it
+  // changes the text by less than min_width and leaves the rest of its piece.
+  int spikes = 0;
+  std::set<int> spiked_glyphs;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int i = 0; i < R; ++i) {
+      if (!out.inside[i]) continue;
+      const auto& t = out.triangles[i];
+      for (int k = 0; k < 3; ++k) {
+        const int km = (k + 2) % 3;  // edges km (t[km] -> t[k]) and k (t[k] -> t[k+1]) meet at t[k]
+        if (!on_boundary(i, k) || !on_boundary(i, km)) continue;
+        const Vec3 p0 = pos(t[0]), p1 = pos(t[1]), p2 = pos(t[2]);
+        const double longest = std::max({glm::length(p1 - p0), glm::length(p2 - p1), glm::length(p0 - p2)});
+        if (!(longest > 0) || glm::length(glm::cross(p1 - p0, p2 - p0)) >= min_width * longest) continue;
+        out.inside[i] = 0;
+        ++spikes;
+        auto c = contour_on.find(undirected_edge_key(t[k], t[(k + 1) % 3]));
+        if (c != contour_on.end()) spiked_glyphs.insert(contours[c->second]->glyph);
+        changed = true;
+        break;
+      }
+    }
+  }
+  if (spikes) {
+    std::string list;
+    for (int g : spiked_glyphs) list += (list.empty() ? "" : ", ") + std::to_string(g);
+    out.warnings.push_back("cutting: " + std::to_string(spikes) + " needle-thin triangles of text" +
+                           (list.empty() ? std::string() : " in glyph " + list) +
+                           ", where an outline runs out and back along itself, were left out: no "
+                           "solid that thin can be built");
+  }
   std::vector<uint8_t> seen(R, 0);
   for (int s = 0; s < R; ++s) {
     if (!out.inside[s] || seen[s]) continue;

@@ -187,6 +187,36 @@ TEST(LabelWinding, SliverPiecesThinnerThanTheMinimumWidthAreLeftOut) {
   }
 }
 
+TEST(LabelWinding, NeedleSpikesThinnerThanTheMinimumWidthArePeeledOff) {
+  Mesh m = grid();
+  const double w = 2e-5;  // the needle's opening at the square's side
+  // A square whose right side runs out to a tip 2.3 units away and straight back.
+  std::vector<Vec2> spiked = {{-2.2, -1.3}, {0.9, -1.3}, {0.9, 0.3}, {3.2, 0.3 + w / 2},
+                              {0.9, 0.3 + w}, {0.9, 1.4}, {-2.2, 1.4}};
+  std::vector<Vec2> square = {{-2.2, -1.3}, {0.9, -1.3}, {0.9, 1.4}, {-2.2, 1.4}};
+  for (double min_width : {0.0, 1e-3}) {
+    ContourFixture fx(m);
+    fx.polygon(at_height(spiked, 0));
+    CutOverlay ov = embed_contours(m, fx.all());
+    LabelOptions lo;
+    lo.min_piece_width = min_width;
+    TextRegion r = label_winding(m, ov, fx.all(), lo);
+    double right = -1e300;  // the text's extent in x
+    for (size_t i = 0; i < r.triangles.size(); ++i)
+      if (r.inside[i])
+        for (int v : r.triangles[i]) right = std::max(right, r.vertices[v].position.x);
+    if (min_width == 0) {
+      EXPECT_NEAR(text_area(r), polygon_area(spiked), 1e-12);
+      EXPECT_NEAR(right, 3.2, 1e-12);
+      continue;
+    }
+    EXPECT_NEAR(text_area(r), polygon_area(square), 1e-4);  // the needle's area is 2.3e-5
+    EXPECT_NEAR(right, 0.9, 1e-12);
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings[0].find("needle"), std::string::npos) << r.warnings[0];
+  }
+}
+
 TEST(EmbedContours, ContourPointsOffTheMeshAreInputErrors) {
   Mesh m = grid();
   MappedContour c;
