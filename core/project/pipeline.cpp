@@ -136,14 +136,8 @@ ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
   r.offset = item.offset;
   r.text_only = item.text_only;
   r.curve_length = curve.length;
-  for (const MappedGlyph& g : text.glyphs)
-    r.glyphs.push_back({g.text, g.start_s, g.shift, g.hit_boundary, g.self_intersecting,
-                        g.colliding});
-  for (size_t i = 0; i < snapped.points.size(); ++i) {
-    const SnappedPoint& s = snapped.points[i];
-    r.curve_points.push_back({given[i].position, s.position, s.point.face, s.point.bary,
-                              s.distance, s.resnapped, s.reason});
-  }
+  r.glyphs = glyph_reports(text);
+  r.curve_points = curve_point_reports(snapped, given);
   r.warnings = snapped.warnings;
   r.warnings.insert(r.warnings.end(), curve.warnings.begin(), curve.warnings.end());  // = ItemCurve::warnings()
   r.warnings.insert(r.warnings.end(), text.warnings.begin(), text.warnings.end());

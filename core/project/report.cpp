@@ -41,6 +41,81 @@ ReportCounts& ReportCounts::operator+=(const ReportCounts& o) {
   return *this;
 }
 
+std::vector<GlyphReport> glyph_reports(const MappedText& text) {
+  std::vector<GlyphReport> out;
+  for (const MappedGlyph& g : text.glyphs)
+    out.push_back({g.text, g.start_s, g.shift, g.self_intersection_shift, g.collision_shift,
+                   g.hit_boundary, g.self_intersecting, g.colliding});
+  return out;
+}
+
+std::vector<CurvePointReport> curve_point_reports(const SnapCurveResult& snapped,
+                                                  const std::vector<ProjectCurvePoint>& given) {
+  std::vector<CurvePointReport> out;
+  for (size_t i = 0; i < snapped.points.size(); ++i) {
+    const SnappedPoint& s = snapped.points[i];
+    out.push_back({given[i].position, s.position, s.point.face, s.point.bary, s.distance,
+                   s.resnapped, s.reason});
+  }
+  return out;
+}
+
+json to_json(const GlyphReport& g) {
+  return {{"text", g.text},
+          {"start", g.start_s},
+          {"shift", g.shift},
+          {"self_intersection_shift", g.self_intersection_shift},
+          {"collision_shift", g.collision_shift},
+          {"hit_boundary", g.hit_boundary},
+          {"self_intersecting", g.self_intersecting},
+          {"colliding", g.colliding}};
+}
+
+json to_json(const CurvePointReport& p) {
+  return {{"given", vec3_json(p.given)},
+          {"xyz", vec3_json(p.position)},
+          {"face", p.face},
+          {"bary", vec3_json(p.bary)},
+          {"distance", p.distance},
+          {"resnapped", p.resnapped},
+          {"reason", p.reason}};
+}
+
+json to_json(const LayoutReport& r) {
+  const LayoutTimings& t = r.layout;
+  json glyphs = json::array(), points = json::array();
+  for (const GlyphReport& g : r.glyphs) glyphs.push_back(to_json(g));
+  for (const CurvePointReport& p : r.curve_points) points.push_back(to_json(p));
+  return {{"times_ms", {{"outline_mapping", t.mapping_ms},
+                        {"curve_generation", t.curves_ms},
+                        {"self_intersection", t.self_intersection_ms},
+                        {"collision", t.collision_ms},
+                        {"layout_total", t.total_ms},
+                        {"placement_curve", r.placement_curve_ms},
+                        {"snap", r.snap_ms},
+                        {"shaping", r.shaping_ms},
+                        {"load", r.load_ms}}},
+          {"counts", {{"glyphs", t.glyphs},
+                      {"contours", t.contours},
+                      {"control_points", t.control_points},
+                      {"outline_points", t.outline_points},
+                      {"traces", t.traces},
+                      {"self_intersections", t.self_intersections},
+                      {"collisions", t.collisions},
+                      {"shifted_glyphs", t.shifted_glyphs},
+                      {"mesh_faces", r.mesh_faces},
+                      {"curve_samples", r.curve_samples}}},
+          {"size", r.size},
+          {"curve_length", r.curve_length},
+          {"text_length", r.text_length},
+          {"mapping", r.mapping},
+          {"font", {{"family", r.font_family}, {"file", r.font_file}}},
+          {"curve_points", std::move(points)},
+          {"glyphs", std::move(glyphs)},
+          {"missing", r.missing},
+          {"warnings", r.warnings}};
+}
+
 json to_json(const StageTimes& t) {
   return {{"outline_mapping", t.outline_mapping_ms},
           {"curve_generation", t.curve_generation_ms},
@@ -74,23 +149,9 @@ json to_json(const ReportCounts& c) {
 json to_json(const Report& r) {
   json items = json::array();
   for (const ItemReport& it : r.items) {
-    json glyphs = json::array();
-    for (const GlyphReport& g : it.glyphs)
-      glyphs.push_back({{"text", g.text},
-                        {"start", g.start_s},
-                        {"shift", g.shift},
-                        {"hit_boundary", g.hit_boundary},
-                        {"self_intersecting", g.self_intersecting},
-                        {"colliding", g.colliding}});
-    json points = json::array();
-    for (const CurvePointReport& p : it.curve_points)
-      points.push_back({{"given", vec3_json(p.given)},
-                        {"xyz", vec3_json(p.position)},
-                        {"face", p.face},
-                        {"bary", vec3_json(p.bary)},
-                        {"distance", p.distance},
-                        {"resnapped", p.resnapped},
-                        {"reason", p.reason}});
+    json glyphs = json::array(), points = json::array();
+    for (const GlyphReport& g : it.glyphs) glyphs.push_back(to_json(g));
+    for (const CurvePointReport& p : it.curve_points) points.push_back(to_json(p));
     json collisions = json::array();
     for (const GlyphCollision& c : it.collisions)
       collisions.push_back({{"glyph", c.glyph},

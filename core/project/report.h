@@ -12,7 +12,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/base/types.h"
+#include "core/layout/layout_text.h"
+#include "core/layout/mapped_text.h"
 #include "core/patch/build_text.h"
+#include "core/project/project.h"
+#include "core/project/snap_curve_points.h"
 
 namespace geotext {
 
@@ -54,6 +58,8 @@ struct GlyphReport {
   std::string text;              // the cluster, UTF-8
   double start_s = 0.0;          // arc length of its origin after shifts, mesh units
   double shift = 0.0;            // arc length added by self-intersection / collision avoidance
+  double self_intersection_shift = 0.0;  // ... of which to undo a self-intersection
+  double collision_shift = 0.0;          // ... of which to clear an earlier glyph
   bool hit_boundary = false;     // a trace of this glyph reached a mesh boundary
   bool self_intersecting = false;  // a self-intersection remained
   bool colliding = false;        // a collision remained
@@ -124,6 +130,29 @@ struct Report {
   std::vector<std::string> warnings;  // every item's warnings, prefixed with the item, and more
 };
 
+// The per-glyph and per-point parts, as every report writes them.
+std::vector<GlyphReport> glyph_reports(const MappedText& text);
+std::vector<CurvePointReport> curve_point_reports(const SnapCurveResult& snapped,
+                                                  const std::vector<ProjectCurvePoint>& given);
+
+// What `geotext layout --report` writes: the front half of one item without a build.
+struct LayoutReport {
+  LayoutTimings layout;            // core/layout's own times and counts
+  double placement_curve_ms = 0.0, snap_ms = 0.0, shaping_ms = 0.0, load_ms = 0.0;
+  int mesh_faces = 0;
+  int curve_samples = 0;           // sampled points of the placement curve
+  double size = 0.0;               // em height used, mesh units
+  double curve_length = 0.0, text_length = 0.0;
+  std::string mapping, font_family, font_file;
+  std::vector<GlyphReport> glyphs;
+  std::vector<CurvePointReport> curve_points;
+  std::vector<std::string> missing;   // characters the font has no glyph for
+  std::vector<std::string> warnings;
+};
+
+nlohmann::json to_json(const GlyphReport& g);
+nlohmann::json to_json(const CurvePointReport& p);
+nlohmann::json to_json(const LayoutReport& r);
 nlohmann::json to_json(const StageTimes& t);
 nlohmann::json to_json(const ReportCounts& c);
 nlohmann::json to_json(const Report& report);

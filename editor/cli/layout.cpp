@@ -11,6 +11,7 @@
 #include "core/project/item_stages.h"
 #include "core/project/outlines_json.h"
 #include "core/project/pipeline.h"
+#include "core/project/report.h"
 #include "core/base/timing.h"
 #include "editor/cli/verb.h"
 
@@ -18,7 +19,6 @@ namespace geotext::cli {
 namespace {
 
 using nlohmann::json;
-json v3(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 // An output path must name a file in an existing folder; checked before any work.
 void check_output(const std::string& option, const std::filesystem::path& p) {
@@ -110,44 +110,25 @@ int run_layout(Args& args) {
   save_file_atomic(outlines_path, outlines.dump(1) + "\n");
 
   if (report_path) {
-    json rep;
-    rep["times_ms"] = {{"outline_mapping", tm.mapping_ms},
-                       {"curve_generation", tm.curves_ms},
-                       {"self_intersection", tm.self_intersection_ms},
-                       {"collision", tm.collision_ms},
-                       {"layout_total", tm.total_ms},
-                       {"placement_curve", ic.curve_ms},
-                       {"snap", ic.snap_ms},
-                       {"shaping", shape_ms},
-                       {"load", pm->load_ms}};
-    rep["counts"] = {{"glyphs", tm.glyphs},
-                     {"contours", tm.contours},
-                     {"control_points", tm.control_points},
-                     {"outline_points", tm.outline_points},
-                     {"traces", tm.traces},
-                     {"self_intersections", tm.self_intersections},
-                     {"collisions", tm.collisions},
-                     {"shifted_glyphs", tm.shifted_glyphs},
-                     {"mesh_faces", geom.num_faces},
-                     {"curve_samples", static_cast<int>(curve.path.points.size())}};
-    rep["size"] = mt.scale;
-    rep["curve_length"] = mt.curve_length;
-    rep["text_length"] = mt.text_length;
-    rep["mapping"] = to_string(item.mapping);
-    rep["font"] = {{"family", font.family()}, {"file", font.file()}};
-    rep["curve_points"] = json::array();
-    for (size_t i = 0; i < snapped.points.size(); ++i)
-      rep["curve_points"].push_back({{"given", v3(given[i].position)}, {"xyz", v3(snapped.points[i].position)},
-                                     {"distance", snapped.points[i].distance}});
-    rep["glyphs"] = json::array();
-    for (const MappedGlyph& g : mt.glyphs)
-      rep["glyphs"].push_back({{"text", g.text}, {"start", g.start_s}, {"shift", g.shift},
-                               {"self_intersection_shift", g.self_intersection_shift},
-                               {"collision_shift", g.collision_shift}, {"hit_boundary", g.hit_boundary},
-                               {"self_intersecting", g.self_intersecting}, {"colliding", g.colliding}});
-    rep["missing"] = mt.missing;
-    rep["warnings"] = warnings;
-    save_file_atomic(*report_path, rep.dump(2) + "\n");
+    LayoutReport rep;
+    rep.layout = tm;
+    rep.placement_curve_ms = ic.curve_ms;
+    rep.snap_ms = ic.snap_ms;
+    rep.shaping_ms = shape_ms;
+    rep.load_ms = pm->load_ms;
+    rep.mesh_faces = geom.num_faces;
+    rep.curve_samples = static_cast<int>(curve.path.points.size());
+    rep.size = mt.scale;
+    rep.curve_length = mt.curve_length;
+    rep.text_length = mt.text_length;
+    rep.mapping = to_string(item.mapping);
+    rep.font_family = font.family();
+    rep.font_file = font.file();
+    rep.glyphs = glyph_reports(mt);
+    rep.curve_points = curve_point_reports(snapped, given);
+    rep.missing = mt.missing;
+    rep.warnings = warnings;
+    save_file_atomic(*report_path, to_json(rep).dump(2) + "\n");
   }
 
   std::printf("laid out %d glyphs (%d contours, %d surface points) at size %.6g along a curve of length %.6g "

@@ -59,6 +59,14 @@ TEST(LayoutCli, WritesOutlinesAndReport) {
       EXPECT_GE(rj["times_ms"][k].get<double>(), 0.0) << k;
     EXPECT_EQ(rj["counts"]["glyphs"], 7);
     EXPECT_GT(rj["counts"]["outline_points"].get<int>(), 100);
+    // The entries the emboss report writes too (one writer, core/project/report.h).
+    for (const char* k : {"text", "start", "shift", "self_intersection_shift", "collision_shift",
+                          "hit_boundary", "self_intersecting", "colliding"})
+      EXPECT_TRUE(rj["glyphs"][0].contains(k)) << k;
+    ASSERT_EQ(rj["curve_points"].size(), 2u);
+    for (const char* k : {"given", "xyz", "face", "bary", "distance", "resnapped", "reason"})
+      EXPECT_TRUE(rj["curve_points"][0].contains(k)) << k;
+    EXPECT_GE(rj["curve_points"][0]["face"].get<int>(), 0);
   }
 }
 

@@ -197,6 +197,8 @@ TEST(Pipeline, ReportJsonHasThePapersColumns) {
   EXPECT_EQ(j["counts"]["glyphs"], 1);
   EXPECT_EQ(j["output"]["closed"], true);
   EXPECT_EQ(j["items"][0]["glyphs"][0]["text"], "L");
+  EXPECT_EQ(j["items"][0]["glyphs"][0]["self_intersection_shift"], 0.0);
+  EXPECT_EQ(j["items"][0]["glyphs"][0]["collision_shift"], 0.0);
   EXPECT_TRUE(j["items"][0]["curve_points"][0].contains("distance"));
 }
 
