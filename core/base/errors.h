@@ -1,6 +1,7 @@
-// The three tiers of failure (STYLE.md): a bug throws AssertionError via GEOTEXT_ASSERT
-// (on in every build type); bad input throws one of the InputError family with a message
-// that says what and where; expected outcomes are data in Result structs, never thrown.
+// The three tiers of failure (docs/ARCHITECTURE.md, "Errors"): a bug throws AssertionError
+// via GEOTEXT_ASSERT (on in every build type); bad input throws one of the InputError family
+// with a message that says what and where; expected outcomes are data in Result structs,
+// never thrown.
 #pragma once
 
 #include <atomic>

@@ -1,4 +1,4 @@
-// The cut-and-offset build on a worker thread (STYLE.md: long work as cancellable jobs).
+// The cut-and-offset build on a worker thread (docs/ARCHITECTURE.md, "The editor's threads").
 // request() replaces any pending request and cancels the running run through
 // PipelineOptions::cancel: core stops at its next checkpoint (between stages, and between
 // build_text's steps) and the newest request starts at once. A cancelled run delivers

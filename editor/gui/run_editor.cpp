@@ -1,6 +1,6 @@
 // Entry of the interactive editor and of `geotext --screenshot`: parses the command line,
 // opens the GLFW window with an OpenGL 3.3 core context, sets up Dear ImGui and runs the
-// boring explicit main loop (STYLE.md).
+// plain explicit main loop (poll, update, draw, swap).
 #include "editor/gui/run_editor.h"
 
 #include <epoxy/gl.h>
