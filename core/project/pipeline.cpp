@@ -124,9 +124,7 @@ void check_winding(const BuildReport& b, const MappedText& text, const ProjectIt
 }
 
 ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
-                            const MappedText& text, const PlacementCurve& curve,
-                            const SnapCurveResult& snapped,
-                            const std::vector<ProjectCurvePoint>& given) {
+                            const MappedText& text, const ItemCurve& curve) {
   ItemReport r;
   r.text = item.text;
   r.font_family = run.font_family;
@@ -135,11 +133,10 @@ ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
   r.mapping = to_string(item.mapping);
   r.offset = item.offset;
   r.text_only = item.text_only;
-  r.curve_length = curve.length;
+  r.curve_length = curve.curve.length;
   r.glyphs = glyph_reports(text);
-  r.curve_points = curve_point_reports(snapped, given);
-  r.warnings = snapped.warnings;
-  r.warnings.insert(r.warnings.end(), curve.warnings.begin(), curve.warnings.end());  // = ItemCurve::warnings()
+  r.curve_points = curve_point_reports(curve.snapped, item.curve);
+  r.warnings = curve.warnings();
   r.warnings.insert(r.warnings.end(), text.warnings.begin(), text.warnings.end());
   return r;
 }
@@ -202,7 +199,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   times.snap_ms = ic.snap_ms;
   times.placement_curve_ms = ic.curve_ms;
   out.curve_points = ic.points;
-  out.curve = std::move(ic.curve);
+  out.curve = ic.curve;  // the report reads ic too
 
   checkpoint(options, PipelineStage::Layout, index);
   auto t0 = Clock::now();
@@ -231,7 +228,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   check_region(pm, out.patch, index);
   check_winding(out.build, out.text, item, index);
 
-  report = make_item_report(item, run, out.text, out.curve, ic.snapped, item.curve);
+  report = make_item_report(item, run, out.text, ic);
   const BuildReport& b = out.build;
   report.warnings.insert(report.warnings.end(), b.warnings.begin(), b.warnings.end());
   report.volume_change = b.volume_change;
