@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -215,15 +216,24 @@ Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Pre
 
 struct Built {
   TextPatch patch;
+  std::vector<int> face_piece;  // per patch face: its piece of T_F (walls: the piece they bound), -1 surface
   int folded_faces = 0;
   std::map<int, int> folded_by_glyph;
   int wall_faces = 0;
   double text_area = 0;
 };
 
-// The patch for offset d along `dir`: the surface around the text, the offset copy of T_F
-// (and for text-only the copy at the surface) and the side walls.
-Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, double d,
+// Per piece of T_F (indexed by its representative triangle, Prepared::piece) the directions
+// it is offset along.
+using PieceDirections = std::vector<const Directions*>;
+
+PieceDirections every_piece(const Prepared& p, const Directions& dir) {
+  return PieceDirections(p.piece.size(), &dir);
+}
+
+// The patch for offset d along the pieces' directions: the surface around the text, the
+// offset copy of T_F (and for text-only the copy at the surface) and the side walls.
+Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dirs, double d,
                  bool text_only) {
   const TextRegion& region = *p.region;
   const int R = static_cast<int>(region.triangles.size());
@@ -264,6 +274,7 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
     auto it = fan_offset.find(c);
     if (it != fan_offset.end()) return it->second;
     const int v = region.triangles[tri][k];
+    const Directions& dir = *dirs[p.piece[tri]];
     const Vec3 n = dir.per_piece ? dir.at_piece.at(p.piece[tri]) : dir.at_vertex[v];
     return fan_offset[c] = new_vertex(pos(v) + pinch(c) + d * n, top_sign * p.surface[v]);
   };
@@ -279,7 +290,8 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
     const auto& t = region.triangles[tri];
     return t[0] == v ? 0 : t[1] == v ? 1 : 2;
   };
-  auto add_face = [&](int a, int b, int c, PatchFaceKind kind, int glyph) {
+  auto add_face = [&](int a, int b, int c, PatchFaceKind kind, int glyph, int piece) {
+    out.face_piece.push_back(piece);
     patch.faces.push_back({a, b, c});
     patch.face_is_text.push_back(kind != PatchFaceKind::Surface);
     patch.face_kind.push_back(kind);
@@ -289,12 +301,12 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
     const auto& t = region.triangles[i];
     if (!region.inside[i]) {
       if (!text_only)
-        add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Surface, -1);
+        add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Surface, -1, -1);
       continue;
     }
     out.text_area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
     if (d == 0) {
-      add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Top, p.glyph[i]);
+      add_face(surface_index(t[0]), surface_index(t[1]), surface_index(t[2]), PatchFaceKind::Top, p.glyph[i], p.piece[i]);
       continue;
     }
     std::array<int, 3> top{offset_index(i, 0), offset_index(i, 1), offset_index(i, 2)};
@@ -304,15 +316,15 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
     if (turned_over(pos(t[0]), pos(t[1]), pos(t[2]), q(0), q(1), q(2)))
       ++out.folded_by_glyph[p.glyph[i]], ++out.folded_faces;
     if (!text_only) {
-      add_face(top[0], top[1], top[2], PatchFaceKind::Top, p.glyph[i]);
+      add_face(top[0], top[1], top[2], PatchFaceKind::Top, p.glyph[i], p.piece[i]);
       continue;
     }
     std::array<int, 3> low{surface_fan_index(i, 0), surface_fan_index(i, 1), surface_fan_index(i, 2)};
     // The solid spans the surface and its offset; the outer side keeps the base orientation.
     const auto& up = d > 0 ? top : low;
     const auto& down = d > 0 ? low : top;
-    add_face(up[0], up[1], up[2], PatchFaceKind::Top, p.glyph[i]);
-    add_face(down[0], down[2], down[1], PatchFaceKind::Bottom, p.glyph[i]);
+    add_face(up[0], up[1], up[2], PatchFaceKind::Top, p.glyph[i], p.piece[i]);
+    add_face(down[0], down[2], down[1], PatchFaceKind::Bottom, p.glyph[i], p.piece[i]);
   }
   if (d != 0) {
     for (size_t e = 0; e < region.boundary_edges.size(); ++e) {
@@ -324,8 +336,8 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const Directions& dir, dou
       int a = surface_fan_index(tri, ku), b = surface_fan_index(tri, kv);
       int a2 = offset_index(tri, ku), b2 = offset_index(tri, kv);
       if (text_only && d < 0) std::swap(a, a2), std::swap(b, b2);
-      add_face(a, b, b2, PatchFaceKind::Wall, p.glyph[tri]);
-      add_face(a, b2, a2, PatchFaceKind::Wall, p.glyph[tri]);
+      add_face(a, b, b2, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
+      add_face(a, b2, a2, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
       out.wall_faces += 2;
     }
   }
@@ -349,12 +361,27 @@ std::vector<Field> fields_for(OffsetNormals mode, double smooth_radius, double d
 struct Tried {
   Built built;
   std::vector<PatchIntersection> pairs;
-  const Field* field = nullptr;
+  std::string field;  // the field's name, or "per piece (...)" for a composition
 };
 
+// Intersecting pairs touching each piece of T_F (a pair between two pieces counts for both).
+std::map<int, int> pairs_by_piece(const Tried& t) {
+  std::map<int, int> out;
+  for (const PatchIntersection& x : t.pairs) {
+    const int a = t.built.face_piece[x.patch_face];
+    const int b = x.other_is_base ? -1 : t.built.face_piece[x.other];
+    if (a >= 0) ++out[a];
+    if (b >= 0 && b != a) ++out[b];
+  }
+  return out;
+}
+
 // Builds the fields in order and keeps the first whose patch is free of intersections and
-// folds; failing that the first free of intersections, failing that the one with the
-// fewest intersecting pairs. Without the check, the first field.
+// folds. Failing that, each piece of the text takes the first field under which no
+// intersection touches it (the pieces' offset copies and walls are separate, so fields can
+// be mixed), and the composition is checked like the others. Of everything built, the first
+// free of intersections wins, failing that the one with the fewest intersecting pairs.
+// Without the check, the first field.
 Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
                  const std::vector<Field>& fields, double d, const BuildOptions& opt) {
   std::optional<Tried> best;
@@ -363,17 +390,52 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
     if (a.pairs.empty()) return a.built.folded_faces == 0 && b.built.folded_faces > 0;
     return a.pairs.size() < b.pairs.size();
   };
+  std::vector<Directions> dirs;
+  dirs.reserve(fields.size());
+  std::vector<std::map<int, int>> dirty;  // per field: pairs per piece
   for (const Field& f : fields) {
     throw_if_cancelled(opt.cancel);
     Tried t;
-    t.field = &f;
-    t.built = make_patch(mesh, p, make_directions(mesh, geom, p, f, d), d, opt.text_only);
+    t.field = f.name;
+    dirs.push_back(make_directions(mesh, geom, p, f, d));
+    t.built = make_patch(mesh, p, every_piece(p, dirs.back()), d, opt.text_only);
     if (!opt.check_self_intersections) return t;
     t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
-    const bool done = t.pairs.empty() && t.built.folded_faces == 0;
+    if (t.pairs.empty() && t.built.folded_faces == 0) return t;
+    dirty.push_back(pairs_by_piece(t));
     if (!best || better(t, *best)) best = std::move(t);
-    if (done) break;
   }
+  if (fields.size() < 2 || best->pairs.empty()) return std::move(*best);
+
+  // Per piece, the first field that leaves it clean; failing that, the one with the fewest
+  // pairs touching it.
+  throw_if_cancelled(opt.cancel);
+  PieceDirections mixed(p.piece.size(), nullptr);
+  std::set<int> used;
+  for (size_t i = 0; i < p.piece.size(); ++i) {
+    const int piece = p.piece[i];
+    if (p.region->inside[i] == 0 || mixed[piece]) continue;
+    size_t pick = 0;
+    int fewest = std::numeric_limits<int>::max();
+    for (size_t f = 0; f < fields.size(); ++f) {
+      auto it = dirty[f].find(piece);
+      const int n = it == dirty[f].end() ? 0 : it->second;
+      if (n < fewest) fewest = n, pick = f;
+      if (n == 0) break;
+    }
+    mixed[piece] = &dirs[pick];
+    used.insert(static_cast<int>(pick));
+  }
+  if (used.size() < 2) return std::move(*best);  // the same as one of the fields
+  for (size_t i = 0; i < mixed.size(); ++i)
+    if (!mixed[i]) mixed[i] = &dirs[0];
+  Tried t;
+  t.field = "per piece (";
+  for (int f : used) t.field += std::string(f == *used.begin() ? "" : ", ") + fields[f].name;
+  t.field += ")";
+  t.built = make_patch(mesh, p, mixed, d, opt.text_only);
+  t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+  if (better(t, *best)) best = std::move(t);
   return std::move(*best);
 }
 
@@ -447,7 +509,7 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   t0 = Clock::now();
   Tried chosen = build_best(mesh, geom, prepared, fields, d, opt);
   TextPatch patch = std::move(chosen.built.patch);
-  rep.offset_field = chosen.field->name;
+  rep.offset_field = chosen.field;
   rep.text_area = chosen.built.text_area;
   rep.wall_faces = chosen.built.wall_faces;
   rep.folded_faces = chosen.built.folded_faces;

@@ -30,7 +30,8 @@ enum class OffsetNormals {
                  // (a translation: the top never folds, but does not follow the relief)
   Smooth,        // normals smoothed over a radius of smooth_radius x |d|
                  // (core/patch/offset_directions.h); where that still intersects, a 3x wider
-                 // radius, then the paper's average, and the first valid one is kept
+                 // radius, then the paper's average, and the first valid one is kept; with
+                 // none valid, a mix: each piece of text takes the first valid for it
 };
 
 // One glyph's part in an intersection of the built solid.
@@ -94,7 +95,9 @@ struct BuildReport {
   // patch is valid, found by bisection (0: none, not even a small one).
   std::optional<double> max_valid_offset;
   std::string offset_field;     // the direction field used: "vertex", "average", "smooth",
-                                // "smooth (wide)" (Smooth falls back in that order)
+                                // "smooth (wide)" (Smooth falls back in that order), or
+                                // "per piece (smooth, average)": the fields mixed per piece
+                                // of text when none is valid for the whole
   std::string invalid_reason;   // when not valid: one sentence naming glyphs, what collides
                                 // and the largest valid offset (for an error message)
   int folded_faces = 0;         // offset faces whose normal turned over (d beyond a curvature radius)
