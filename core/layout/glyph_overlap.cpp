@@ -76,6 +76,60 @@ int count_crossings(const std::vector<std::vector<Vec2>>& polys) {
   return count;
 }
 
+int count_surface_crossings(const MeshGeometry& geom, const std::vector<MappedContour>& contours) {
+  struct Piece {
+    int face, contour, index;
+  };
+  std::vector<Piece> pieces;
+  for (size_t c = 0; c < contours.size(); ++c) {
+    const auto& pts = contours[c].path.points;
+    const int n = static_cast<int>(pts.size());
+    if (n < 3) continue;
+    for (int i = 0; i < n; ++i)
+      if (const auto f = common_face(geom, pts[i], pts[(i + 1) % n]); f && geom.face_area[*f] > 0)
+        pieces.push_back({*f, static_cast<int>(c), i});
+  }
+  // Pieces grouped by face; only faces holding two pieces that are not neighbours along
+  // one contour can hold a crossing.
+  std::sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
+    return a.face != b.face ? a.face < b.face : a.contour != b.contour ? a.contour < b.contour : a.index < b.index;
+  });
+  auto neighbours = [&](const Piece& u, const Piece& v) {
+    if (u.contour != v.contour) return false;
+    const int d = std::abs(u.index - v.index);
+    return d <= 1 || d == static_cast<int>(contours[u.contour].path.points.size()) - 1;
+  };
+  auto at = [&](int face, const SurfacePoint& s) {
+    const Vec3 b = point_in_face(geom, face, s).bary;
+    const auto& L = geom.layout[face];
+    return b.x * L[0] + b.y * L[1] + b.z * L[2];
+  };
+  int count = 0;
+  std::vector<std::array<Vec2, 2>> seg;
+  for (size_t lo = 0; lo < pieces.size();) {
+    size_t hi = lo + 1;
+    while (hi < pieces.size() && pieces[hi].face == pieces[lo].face) ++hi;
+    bool any = false;
+    for (size_t i = lo; i < hi && !any; ++i)
+      for (size_t j = i + 1; j < hi && !any; ++j) any = !neighbours(pieces[i], pieces[j]);
+    if (any) {
+      seg.clear();
+      for (size_t i = lo; i < hi; ++i) {
+        const auto& pts = contours[pieces[i].contour].path.points;
+        const int n = static_cast<int>(pts.size());
+        seg.push_back({at(pieces[i].face, pts[pieces[i].index]), at(pieces[i].face, pts[(pieces[i].index + 1) % n])});
+      }
+      for (size_t i = lo; i < hi; ++i)
+        for (size_t j = i + 1; j < hi; ++j)
+          if (!neighbours(pieces[i], pieces[j]) &&
+              segments_cross(seg[i - lo][0], seg[i - lo][1], seg[j - lo][0], seg[j - lo][1]))
+            ++count;
+    }
+    lo = hi;
+  }
+  return count;
+}
+
 bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps) {
   if (a.size() < 3 || b.size() < 3) return false;
   auto separated_on_edges_of = [&](const std::vector<Vec2>& p) {

@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "core/base/types.h"
+#include "core/geodesic/mesh_geometry.h"
 #include "core/layout/map_glyph.h"
+#include "core/layout/mapped_text.h"
 
 namespace geotext {
 
@@ -21,6 +23,13 @@ std::vector<std::vector<Vec2>> chart_outline(const GlyphSkeleton& skeleton,
 // of the same polyline excluded). Crossings present in the em-space outline already (fonts
 // with overlapping contours) are compared against by the caller.
 int count_crossings(const std::vector<std::vector<Vec2>>& polylines);
+
+// Number of proper crossings between the pieces of mapped contours on the surface, each pair
+// of consecutive points tested in the layout of the face they share (adjacent pieces of the
+// same contour excluded). Outlines that do not cross in the font but cross here are folded
+// by the mapping: straightest geodesics from one frame can cover the surface twice over a
+// relief whose bumps are sharper than the glyph is large.
+int count_surface_crossings(const MeshGeometry& geom, const std::vector<MappedContour>& contours);
 
 // True when convex polygons a and b (CCW or CW) overlap by more than eps along every
 // separating axis candidate (the edge normals of both): touching is not overlapping.

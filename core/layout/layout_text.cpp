@@ -31,6 +31,10 @@ struct GlyphState {
   int em_crossings = 0;  // crossings of the flat outline itself (overlapping contours)
   GlyphMapping map;
   GlyphBox box;
+  // Outlines built by the surface fold test at arc length outlines_s (NaN: none), reused
+  // when the glyph ends there.
+  double outlines_s = std::numeric_limits<double>::quiet_NaN();
+  MappedGlyph outlines;
 };
 
 // Smallest shift d in (0, limit] for which bad(d) is false: doubling steps from `step`,
@@ -184,6 +188,17 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     if (g.map.max_h_kappa >= 1.0) return true;
     return count_crossings(chart_outline(g.sk, g.map.chart, opt.samples)) > g.em_crossings;
   };
+  // Outlines that cross on the surface although they do not in the font: the mapping folds
+  // there (count_surface_crossings). Fonts with overlapping contours are not tested, nor a
+  // glyph cut off by the mesh boundary (its outline runs along the boundary, which is no
+  // image of the glyph: hit_boundary reports it).
+  auto surface_folds = [&](GlyphState& g, int k) {
+    if (g.sk.empty() || g.em_crossings > 0 || g.map.hit_boundary || g.map.trace_stopped) return false;
+    g.outlines = MappedGlyph{};
+    build_outlines(geom, g, opt, k, g.outlines);
+    g.outlines_s = g.s;
+    return count_surface_crossings(geom, g.outlines.contours) > 0;
+  };
   BoxTestContext box_test{geom, curve, dev, opt.path, 1e-7 * scale};
   auto collides = [&](const GlyphState& g, int k) {
     for (int j = 0; j < k; ++j)
@@ -237,6 +252,33 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
       }
       tm.self_intersection_ms += ms_since(t0);
     }
+    if (opt.avoid_self_intersection && !mg.self_intersecting) {
+      t0 = Clock::now();
+      if (surface_folds(g, k)) {
+        ++tm.self_intersections;
+        const double s_here = g.s;
+        GlyphState trial = g;
+        auto bad = [&](double d) {
+          map_at(trial, s_here + d);
+          if (trial.map.hit_boundary || trial.map.trace_stopped) return true;  // no better there
+          return (opt.mapping == Mapping::Dynamic && folds(trial)) || surface_folds(trial, k);
+        };
+        if (auto d = search_shift(bad, step, limit_from(s_here), tol)) {
+          mg.self_intersection_shift += *d;
+          carry += *d;
+          map_at(g, s_here + *d);
+          out.warnings.push_back(name + " moved " + format_number(*d) +
+                                 " along the curve where its outline does not cross itself on the surface");
+        } else {
+          mg.self_intersecting = true;
+          map_at(g, s_here);
+          out.warnings.push_back(name + "'s outline crosses itself on the surface (the relief folds the mapping) "
+                                 "and no shift along the curve resolves it; lower the size or move the curve "
+                                 "to a smoother part");
+        }
+      }
+      tm.self_intersection_ms += ms_since(t0);
+    }
 
     if (opt.avoid_collisions) {
       t0 = Clock::now();
@@ -244,16 +286,34 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
         ++tm.collisions;
         const double s_here = g.s;
         GlyphState trial = g;
-        auto bad = [&](double d) {
+        // The first place that clears the glyphs before; where the glyph folds there, the
+        // first that clears them and does not fold, when one exists within reach.
+        const bool fold_test = opt.avoid_self_intersection && !mg.self_intersecting;
+        auto folded = [&](GlyphState& st) {
+          return (opt.mapping == Mapping::Dynamic && folds(st)) || surface_folds(st, k);
+        };
+        auto clear = [&](double d) {
           map_at(trial, s_here + d);
           return collides(trial, k);
         };
-        if (auto d = search_shift(bad, step, limit_from(s_here), tol)) {
+        auto clear_and_flat = [&](double d) { return clear(d) || folded(trial); };
+        std::optional<double> d = search_shift(clear, step, limit_from(s_here), tol);
+        bool folds_there = false;
+        if (d && fold_test) {
+          map_at(g, s_here + *d);
+          if (folded(g)) {
+            if (auto flat = search_shift(clear_and_flat, step, limit_from(s_here), tol))
+              d = flat;
+            else
+              folds_there = true;
+          }
+        }
+        if (d) {
           mg.collision_shift = *d;
           carry += *d;
-          map_at(g, s_here + *d);
+          if (g.s != s_here + *d) map_at(g, s_here + *d);
           out.warnings.push_back(name + " moved " + format_number(*d) + " along the curve to clear the glyph before it");
-          if (opt.mapping == Mapping::Dynamic && opt.avoid_self_intersection && folds(g))
+          if (folds_there)
             out.warnings.push_back(name + " self-intersects at the place that clears its neighbour");
         } else {
           mg.colliding = true;
@@ -289,7 +349,12 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
 
   const auto t_curves = Clock::now();
   for (int k = 0; k < n; ++k) {
-    build_outlines(geom, gs[k], opt, k, out.glyphs[k]);
+    if (gs[k].outlines_s == gs[k].s) {
+      out.glyphs[k].contours = std::move(gs[k].outlines.contours);
+      out.glyphs[k].outline_failed = gs[k].outlines.outline_failed;
+    } else {
+      build_outlines(geom, gs[k], opt, k, out.glyphs[k]);
+    }
     if (out.glyphs[k].outline_failed)
       out.warnings.push_back("glyph '" + out.glyphs[k].text + "' (index " + std::to_string(k) +
                              "): some outline paths could not be found on the surface");
