@@ -287,6 +287,20 @@ Font FontCache::get(const std::string& spec) {
   return font;
 }
 
+void build_output(const PipelineMesh& pm, PipelineResult& result) {
+  auto t0 = Clock::now();
+  if (result.patch.text_only) {
+    patch_to_mesh(result.patch, result.output);
+    result.output_text_faces.assign(result.output.n_faces(), true);
+  } else {
+    apply_patch(pm.mesh, result.patch, result.output, &result.output_text_faces);
+  }
+  Report& report = result.report;
+  report.times.apply_ms = ms_since(t0);
+  report.counts.output_vertices = static_cast<int>(result.output.n_vertices());
+  report.counts.output_faces = static_cast<int>(result.output.n_faces());
+}
+
 PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectItem>& items,
                             FontCache& fonts, const PipelineOptions& options) {
   const auto t_start = Clock::now();
@@ -320,16 +334,7 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
 
   if (options.build_output) {
     checkpoint(options, PipelineStage::Output);
-    auto t0 = Clock::now();
-    if (result.patch.text_only) {
-      patch_to_mesh(result.patch, result.output);
-      result.output_text_faces.assign(result.output.n_faces(), true);
-    } else {
-      apply_patch(pm.mesh, result.patch, result.output, &result.output_text_faces);
-    }
-    report.times.apply_ms = ms_since(t0);
-    report.counts.output_vertices = static_cast<int>(result.output.n_vertices());
-    report.counts.output_faces = static_cast<int>(result.output.n_faces());
+    build_output(pm, result);
   }
   report.times.total_ms = ms_since(t_start);
   if (options.build_output && options.check_output) {

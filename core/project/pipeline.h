@@ -111,6 +111,12 @@ struct PipelineResult {
 PipelineResult run_pipeline(const PipelineMesh& mesh, const std::vector<ProjectItem>& items,
                             FontCache& fonts, const PipelineOptions& options = {});
 
+// The output mesh of a built result (what options.build_output adds): base + merged patch,
+// or the text solids alone for a text-only patch, with output_text_faces and the output
+// counts and time in the report. For a result built without the output (the editor's
+// worker), so that exporting it writes the patch that was built instead of building again.
+void build_output(const PipelineMesh& mesh, PipelineResult& result);
+
 // `item` with its curve replaced by the snapped points of `result` (face, barycentrics and
 // their surface position), as a project file should store them.
 ProjectItem with_snapped_curve(const MeshGeometry& geom, const ProjectItem& item,

@@ -30,6 +30,18 @@ ExportPlan make_export_plan(const PipelineMesh& mesh, std::vector<ProjectItem> i
   return plan;
 }
 
+ExportPlan export_plan_from_build(const PipelineMesh& mesh, PipelineResult built,
+                                  const std::filesystem::path& path) {
+  ExportPlan plan;
+  plan.path = path;
+  plan.result = std::move(built);
+  build_output(mesh, plan.result);
+  plan.has_text = true;
+  plan.valid_solid = plan.result.report.valid_solid;
+  plan.invalid_reason = plan.result.report.invalid_reason;
+  return plan;
+}
+
 void write_export(const PipelineMesh& mesh, const ExportPlan& plan) {
   SaveOptions so;
   if (!plan.has_text) {

@@ -1,8 +1,9 @@
 // Exporting from the editor (File > Export..., Export text only..., Ctrl+E) in two steps,
-// so that an invalid solid is never written without the user's word: make_export_plan
-// builds the output and says whether it is a valid solid (the exact check of core/patch,
-// as the CLI's refuse_invalid_solid uses it); the editor asks when it is not, and
-// write_export writes the planned file.
+// so that an invalid solid is never written without the user's word: a plan holds the
+// output and says whether it is a valid solid (the exact check of core/patch, as the CLI's
+// refuse_invalid_solid uses it); the editor asks when it is not, and write_export writes
+// the planned file. Export takes the worker's build (export_plan_from_build); a text-only
+// export, whose items differ from the ones shown, is built by make_export_plan.
 #pragma once
 
 #include <filesystem>
@@ -27,6 +28,12 @@ struct ExportPlan {
 // returned, not thrown.
 ExportPlan make_export_plan(const PipelineMesh& mesh, std::vector<ProjectItem> items,
                             bool text_only, const std::filesystem::path& path, FontCache& fonts);
+
+// The plan for exporting a result the worker built (BuildJob, without the output mesh):
+// its merged patch applied to the base, the verdict from its report. Nothing is rebuilt,
+// so the file is the solid the editor shows.
+ExportPlan export_plan_from_build(const PipelineMesh& mesh, PipelineResult built,
+                                  const std::filesystem::path& path);
 
 // Writes the planned file (text faces marked, save_mesh's formats). Throws IoError as
 // save_mesh does; nothing is left behind then.

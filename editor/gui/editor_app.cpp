@@ -160,16 +160,24 @@ void EditorApp::take_build() {
   patch_stale_ = false;
   build_wall_ms_ = out->wall_ms;
   if (!out->ok) {
+    if (export_after_build_) message("not exported: " + out->error, true);
+    export_after_build_.reset();
     build_error_ = out->error;
     have_result_ = false;
     renderer_->clear_patch();
     return;
   }
   build_error_.clear();
-  report_ = std::move(out->result.report);
+  report_ = out->result.report;
+  built_ = std::move(out->result);
   result_items_ = requested_items_;  // take() only delivers the newest request
   have_result_ = true;
-  renderer_->set_patch(out->result.patch, mesh_->geometry);
+  renderer_->set_patch(built_.patch, mesh_->geometry);
+  if (export_after_build_) {
+    const auto path = *export_after_build_;
+    export_after_build_.reset();
+    export_to(path, false);
+  }
 }
 
 void EditorApp::settle() {

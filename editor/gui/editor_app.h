@@ -144,6 +144,8 @@ class EditorApp {
   std::vector<size_t> requested_items_;  // document positions of the requested build's items
   bool have_result_ = false;
   Report report_;
+  PipelineResult built_;                 // the worker's last result (patch; report moved to report_)
+  std::optional<std::filesystem::path> export_after_build_;  // Export asked while a build ran
   std::vector<size_t> result_items_;     // ... and of report_'s items
   std::string build_error_;
   double build_wall_ms_ = 0.0;

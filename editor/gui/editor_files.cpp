@@ -71,8 +71,21 @@ void EditorApp::save_to(const fs::path& path) {
 
 void EditorApp::export_to(const fs::path& path, bool text_only) {
   try {
-    FontCache fonts;
-    editor::ExportPlan plan = editor::make_export_plan(*mesh_, buildable_items(), text_only, path, fonts);
+    editor::ExportPlan plan;
+    if (text_only || buildable_items().empty()) {
+      FontCache fonts;
+      plan = editor::make_export_plan(*mesh_, buildable_items(), text_only, path, fonts);
+    } else if (job_.busy() || patch_stale_ || requested_revision_ != doc_.revision()) {
+      // The worker is building what the view will show: export that when it arrives.
+      export_after_build_ = path;
+      message("exporting " + path.string() + " when the build in progress finishes");
+      return;
+    } else if (!have_result_) {
+      message("not exported: " + (build_error_.empty() ? std::string("the text did not build") : build_error_), true);
+      return;
+    } else {
+      plan = editor::export_plan_from_build(*mesh_, built_, path);
+    }
     if (!plan.valid_solid) {
       // Nothing invalid is written without the user's word (the CLI's --allow-intersections).
       pending_export_ = std::move(plan);
