@@ -199,6 +199,9 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     g.outlines_s = g.s;
     return count_surface_crossings(geom, g.outlines.contours) > 0;
   };
+  auto folded = [&](GlyphState& g, int k) {
+    return (opt.mapping == Mapping::Dynamic && folds(g)) || surface_folds(g, k);
+  };
   BoxTestContext box_test{geom, curve, dev, opt.path, 1e-7 * scale};
   auto collides = [&](const GlyphState& g, int k) {
     for (int j = 0; j < k; ++j)
@@ -261,7 +264,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
         auto bad = [&](double d) {
           map_at(trial, s_here + d);
           if (trial.map.hit_boundary || trial.map.trace_stopped) return true;  // no better there
-          return (opt.mapping == Mapping::Dynamic && folds(trial)) || surface_folds(trial, k);
+          return folded(trial, k);
         };
         if (auto d = search_shift(bad, step, limit_from(s_here), tol)) {
           mg.self_intersection_shift += *d;
@@ -289,19 +292,16 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
         // The first place that clears the glyphs before; where the glyph folds there, the
         // first that clears them and does not fold, when one exists within reach.
         const bool fold_test = opt.avoid_self_intersection && !mg.self_intersecting;
-        auto folded = [&](GlyphState& st) {
-          return (opt.mapping == Mapping::Dynamic && folds(st)) || surface_folds(st, k);
-        };
         auto clear = [&](double d) {
           map_at(trial, s_here + d);
           return collides(trial, k);
         };
-        auto clear_and_flat = [&](double d) { return clear(d) || folded(trial); };
+        auto clear_and_flat = [&](double d) { return clear(d) || folded(trial, k); };
         std::optional<double> d = search_shift(clear, step, limit_from(s_here), tol);
         bool folds_there = false;
         if (d && fold_test) {
           map_at(g, s_here + *d);
-          if (folded(g)) {
+          if (folded(g, k)) {
             if (auto flat = search_shift(clear_and_flat, step, limit_from(s_here), tol))
               d = flat;
             else

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <set>
@@ -427,8 +427,6 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
     used.insert(static_cast<int>(pick));
   }
   if (used.size() < 2) return std::move(*best);  // the same as one of the fields
-  for (size_t i = 0; i < mixed.size(); ++i)
-    if (!mixed[i]) mixed[i] = &dirs[0];
   Tried t;
   t.field = "per piece (";
   for (int f : used) t.field += std::string(f == *used.begin() ? "" : ", ") + fields[f].name;

@@ -168,7 +168,6 @@ void EditorApp::take_build() {
     return;
   }
   build_error_.clear();
-  report_ = out->result.report;
   built_ = std::move(out->result);
   result_items_ = requested_items_;  // take() only delivers the newest request
   have_result_ = true;

@@ -143,10 +143,9 @@ class EditorApp {
   uint64_t requested_revision_ = ~uint64_t(0);
   std::vector<size_t> requested_items_;  // document positions of the requested build's items
   bool have_result_ = false;
-  Report report_;
-  PipelineResult built_;                 // the worker's last result (patch; report moved to report_)
+  PipelineResult built_;                 // the worker's last result: its patch and report
   std::optional<std::filesystem::path> export_after_build_;  // Export asked while a build ran
-  std::vector<size_t> result_items_;     // ... and of report_'s items
+  std::vector<size_t> result_items_;     // ... and of built_.report's items
   std::string build_error_;
   double build_wall_ms_ = 0.0;
   bool patch_stale_ = false;

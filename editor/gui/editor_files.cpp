@@ -72,9 +72,10 @@ void EditorApp::save_to(const fs::path& path) {
 void EditorApp::export_to(const fs::path& path, bool text_only) {
   try {
     editor::ExportPlan plan;
-    if (text_only || buildable_items().empty()) {
+    std::vector<ProjectItem> items = buildable_items();
+    if (text_only || items.empty()) {
       FontCache fonts;
-      plan = editor::make_export_plan(*mesh_, buildable_items(), text_only, path, fonts);
+      plan = editor::make_export_plan(*mesh_, std::move(items), text_only, path, fonts);
     } else if (job_.busy() || patch_stale_ || requested_revision_ != doc_.revision()) {
       // The worker is building what the view will show: export that when it arrives.
       export_after_build_ = path;

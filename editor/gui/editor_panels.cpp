@@ -345,7 +345,7 @@ void EditorApp::draw_item_editor(size_t i) {
 // the largest valid offset of the same sign, one click away.
 void EditorApp::draw_validity(size_t i) {
   if (!have_result_) return;
-  const editor::ItemValidity v = editor::item_validity(report_, result_items_, i);
+  const editor::ItemValidity v = editor::item_validity(built_.report, result_items_, i);
   if (v.state == editor::ItemValidity::State::Unchecked) return;
   if (v.state == editor::ItemValidity::State::Valid) {
     ImGui::TextDisabled("valid solid (exact check)");
@@ -386,7 +386,7 @@ void EditorApp::draw_status_bar() {
   if (job_.busy() || patch_stale_) {
     ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "| building...");
   } else if (have_result_) {
-    const StageTimes& t = report_.times;
+    const StageTimes& t = built_.report.times;
     ImGui::Text("| mapping %.1f  outlines %.1f  self-int. %.1f  collision %.1f  text %.1f  total %.1f ms",
                 t.outline_mapping_ms, t.curve_generation_ms, t.self_intersection_ms,
                 t.collision_ms, t.text_generation_ms, t.total_ms);
@@ -395,7 +395,7 @@ void EditorApp::draw_status_bar() {
   // preview's are shown.
   std::vector<const std::string*> warnings;
   if (have_result_) {
-    for (const auto& w : report_.warnings) warnings.push_back(&w);
+    for (const auto& w : built_.report.warnings) warnings.push_back(&w);
   } else {
     for (const auto& p : previews_) {
       for (const auto& w : p.curve.warnings) warnings.push_back(&w);
@@ -411,10 +411,10 @@ void EditorApp::draw_status_bar() {
       ImGui::EndTooltip();
     }
   }
-  if (have_result_ && !job_.busy() && !patch_stale_ && !report_.valid_solid) {
+  if (have_result_ && !job_.busy() && !patch_stale_ && !built_.report.valid_solid) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.3f, 0.25f, 1), "| not a valid solid (red faces)");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", report_.invalid_reason.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", built_.report.invalid_reason.c_str());
   }
   if (!build_error_.empty()) {
     ImGui::SameLine();
