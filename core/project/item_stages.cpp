@@ -1,6 +1,7 @@
 // The front half of one item's pipeline; see item_stages.h.
 #include "core/project/item_stages.h"
 
+#include "core/base/errors.h"
 #include "core/base/timing.h"
 #include "core/project/pipeline.h"
 
@@ -82,6 +83,75 @@ LayoutOptions layout_options(const ProjectItem& item) {
   o.spacing = item.spacing;
   o.samples = item.samples;
   return o;
+}
+
+std::shared_ptr<const ItemFront> update_item_front(const PipelineMesh& mesh,
+                                                   const ProjectItem& item, FontCache& fonts,
+                                                   const FrontOptions& options,
+                                                   const ItemFront* previous,
+                                                   const ProjectItem* previous_item,
+                                                   StageRuns* runs) {
+  StageDirty dirty;
+  dirty.curve = dirty.shape = dirty.layout = dirty.build = true;
+  if (previous && previous_item) dirty = stage_changes(*previous_item, item);
+  auto front = std::make_shared<ItemFront>();
+  if (!dirty.layout) {  // nothing of the front half changed: the same parts
+    *front = *previous;
+    return front;
+  }
+  auto before = [&](PipelineStage s) {
+    if (options.before_stage) options.before_stage(s);
+  };
+  // A stage's InputError ends the front there (ItemFront::error, ::failure).
+  auto attempt = [&](auto&& stage) {
+    try {
+      stage();
+      return true;
+    } catch (const InputError& e) {
+      front->error = e.what();
+      front->failure = std::current_exception();
+      return false;
+    }
+  };
+
+  if (!dirty.curve && previous->curve) {
+    front->curve = previous->curve;
+  } else {
+    const size_t need = item.closed ? 3 : 2;
+    if (options.short_curve_is_empty && item.curve.size() < need) return front;
+    before(PipelineStage::Snap);
+    before(PipelineStage::Curve);
+    if (runs) ++runs->curves;
+    if (!attempt([&] {
+          front->curve = std::make_shared<const ItemCurve>(make_item_curve(mesh, item, options.snap));
+        }))
+      return front;
+  }
+  if (!front->curve || item.text.empty()) return front;
+
+  before(PipelineStage::Layout);
+  auto t0 = Clock::now();
+  if (!dirty.shape && previous->run) {
+    front->run = previous->run;
+    front->shape_ms = previous->shape_ms;
+  } else {
+    if (runs) ++runs->shapes;
+    if (!attempt([&] {
+          front->run = std::make_shared<const GlyphRun>(shape_item(fonts, item, options.shape));
+        })) {
+      front->shape_ms = ms_since(t0);
+      return front;
+    }
+    front->shape_ms = ms_since(t0);
+  }
+  if (runs) ++runs->layouts;
+  t0 = Clock::now();
+  attempt([&] {
+    front->text = std::make_shared<const MappedText>(
+        layout_item(mesh, item, front->curve->curve, *front->run, &front->layout_timings));
+  });
+  front->layout_ms = ms_since(t0);
+  return front;
 }
 
 }  // namespace geotext

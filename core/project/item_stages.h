@@ -1,11 +1,16 @@
 // The front half of the pipeline for one text item, stage by stage: the item's points
 // snapped onto the surface and the placement curve through them; its text shaped; the run
-// laid out on the curve (docs/ARCHITECTURE.md, "The pipeline"). run_pipeline, the editor's
-// live preview and the CLI's curve and layout verbs all go through these functions, and
-// stage_changes says which of them an edit of the item makes stale, so that a caller that
-// keeps the results (the editor) re-runs only those.
+// laid out on the curve (docs/ARCHITECTURE.md, "The pipeline"). update_item_front runs them
+// in order, reusing what stage_changes says an edit left current; run_pipeline and the
+// editor's staged items (staged_items.h) both go through it, and the CLI's curve and layout
+// verbs call the stage functions they need.
 #pragma once
 
+#include <cstdint>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "core/curve/placement_curve.h"
@@ -20,6 +25,9 @@ namespace geotext {
 
 struct PipelineMesh;
 class FontCache;
+
+// The checkpoints of a pipeline run, in order; each item goes through Snap..Build.
+enum class PipelineStage { Snap, Curve, Layout, Build, Merge, Output, Check };
 
 // Which stages of an item an edit makes stale; each implies the ones after it.
 struct StageDirty {
@@ -55,5 +63,52 @@ MappedText layout_item(const PipelineMesh& mesh, const ProjectItem& item,
 
 // The layout options of a project item.
 LayoutOptions layout_options(const ProjectItem& item);
+
+// One item's front half as far as it got: what the editor draws while the item is edited
+// and what the patch stage starts from. Parts are shared, immutable once made: an edit that
+// leaves a stage current hands its part on to the next front without copying it.
+struct ItemFront {
+  std::shared_ptr<const ItemCurve> curve;  // null: not built (too few points, or `error`)
+  std::shared_ptr<const GlyphRun> run;     // null: not shaped (no curve or no text, or `error`)
+  std::shared_ptr<const MappedText> text;  // null: not laid out
+  std::string error;          // the failing stage's message ("" when every stage ran)
+  std::exception_ptr failure;  // that stage's InputError, for a caller that throws it on
+  LayoutTimings layout_timings;
+  double shape_ms = 0.0;
+  double layout_ms = 0.0;
+  // Every stage ran without an error: the patch stage can start from it.
+  bool complete() const { return curve && run && text && error.empty(); }
+  double curve_ms() const { return curve ? curve->snap_ms + curve->curve_ms : 0.0; }
+};
+
+struct FrontOptions {
+  SnapOptions snap;
+  ShapeOptions shape;
+  // Too few points for a curve (2, or 3 when closed): an empty front without an error (the
+  // editor while points are being clicked) rather than the curve stage's InputError.
+  bool short_curve_is_empty = false;
+  // Called before each stage that runs (Snap and Curve together, then Layout for shaping
+  // and layout); may throw (a cancellation checkpoint), which propagates.
+  std::function<void(PipelineStage)> before_stage;
+};
+
+// How often each stage ran (tests and the editor's status line observe these).
+struct StageRuns {
+  uint64_t curves = 0;   // snap + placement curve
+  uint64_t shapes = 0;   // font lookup + HarfBuzz shaping
+  uint64_t layouts = 0;  // layout_text
+};
+
+// The front half of `item` on `mesh`. With `previous` (the front of `previous_item`), only
+// the stages stage_changes(previous_item, item) makes stale run; the others are taken from
+// it. A stage's InputError stops there: `error` and `failure` say why, earlier parts are
+// kept, later ones are null. Only the FontCache's thread may call it. `runs` counts the
+// stages that ran.
+std::shared_ptr<const ItemFront> update_item_front(const PipelineMesh& mesh,
+                                                   const ProjectItem& item, FontCache& fonts,
+                                                   const FrontOptions& options,
+                                                   const ItemFront* previous = nullptr,
+                                                   const ProjectItem* previous_item = nullptr,
+                                                   StageRuns* runs = nullptr);
 
 }  // namespace geotext

@@ -181,33 +181,33 @@ void check_items_apart(const PipelineMesh& pm, PipelineResult& result, const Pip
 
 PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, size_t index,
                             FontCache& fonts, const PipelineOptions& options,
-                            ItemReport& report) {
+                            std::shared_ptr<const ItemFront> front, ItemReport& report) {
   const auto t_item = Clock::now();
   check_item(item, index, pm.geometry.bbox.diagonal());
   PipelineItemResult out;
   StageTimes times;
 
-  checkpoint(options, PipelineStage::Snap, index);
-  SnapOptions snap_opt;
-  snap_opt.max_distance_fraction = options.max_snap_fraction;
-  snap_opt.point_name = [&](size_t p) {
-    return options.point_name ? options.point_name(index, p)
-                              : item_name(index) + ".curve[" + std::to_string(p) + "]";
-  };
-  checkpoint(options, PipelineStage::Curve, index);
-  ItemCurve ic = make_item_curve(pm, item, snap_opt);
+  if (!front || !front->complete()) {
+    FrontOptions fo;
+    fo.snap.max_distance_fraction = options.max_snap_fraction;
+    fo.snap.point_name = [&](size_t p) {
+      return options.point_name ? options.point_name(index, p)
+                                : item_name(index) + ".curve[" + std::to_string(p) + "]";
+    };
+    fo.before_stage = [&](PipelineStage s) { checkpoint(options, s, index); };
+    front = update_item_front(pm, item, fonts, fo);
+    if (front->failure) std::rethrow_exception(front->failure);
+  } else if (!front->text->missing.empty()) {
+    shape_item(fonts, item);  // a preview's run may lack glyphs; the build refuses them
+  }
+  const ItemCurve& ic = *front->curve;
   times.snap_ms = ic.snap_ms;
   times.placement_curve_ms = ic.curve_ms;
   out.curve_points = ic.points;
-  out.curve = ic.curve;  // the report reads ic too
-
-  checkpoint(options, PipelineStage::Layout, index);
-  auto t0 = Clock::now();
-  GlyphRun run = shape_item(fonts, item);
-  times.shaping_ms = ms_since(t0);
-
-  LayoutTimings lt;
-  out.text = layout_item(pm, item, out.curve, run, &lt);
+  out.curve = ic.curve;
+  times.shaping_ms = front->shape_ms;
+  const LayoutTimings& lt = front->layout_timings;
+  out.text = *front->text;
   times.outline_mapping_ms = lt.mapping_ms;
   times.curve_generation_ms = lt.curves_ms;
   times.self_intersection_ms = lt.self_intersection_ms;
@@ -215,7 +215,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   check_mapped(out.text, index);
 
   checkpoint(options, PipelineStage::Build, index);
-  t0 = Clock::now();
+  auto t0 = Clock::now();
   BuildOptions build_opt;
   build_opt.offset = item.offset;
   build_opt.text_only = item.text_only;
@@ -228,7 +228,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   check_region(pm, out.patch, index);
   check_winding(out.build, out.text, item, index);
 
-  report = make_item_report(item, run, out.text, ic);
+  report = make_item_report(item, *front->run, out.text, ic);
   const BuildReport& b = out.build;
   report.warnings.insert(report.warnings.end(), b.warnings.begin(), b.warnings.end());
   report.volume_change = b.volume_change;
@@ -302,7 +302,9 @@ void build_output(const PipelineMesh& pm, PipelineResult& result) {
 }
 
 PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectItem>& items,
-                            FontCache& fonts, const PipelineOptions& options) {
+                            FontCache& fonts, const PipelineOptions& options,
+                            const std::vector<std::shared_ptr<const ItemFront>>& fronts) {
+  GEOTEXT_ASSERT(fronts.empty() || fronts.size() == items.size(), "one front per item");
   const auto t_start = Clock::now();
   if (items.empty()) throw InputError("there is no text item to build");
   for (size_t i = 1; i < items.size(); ++i)
@@ -319,7 +321,8 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
 
   for (size_t i = 0; i < items.size(); ++i) {
     ItemReport ir;
-    result.items.push_back(run_item(pm, items[i], i, fonts, options, ir));
+    result.items.push_back(
+        run_item(pm, items[i], i, fonts, options, fronts.empty() ? nullptr : fronts[i], ir));
     report.times += ir.times;
     report.counts += ir.counts;
     for (const std::string& w : ir.warnings) report.warnings.push_back(item_name(i) + ": " + w);

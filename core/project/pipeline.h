@@ -58,9 +58,6 @@ class FontCache {
   std::map<std::string, Font> fonts_;
 };
 
-// The checkpoints of a run, in order; each item goes through Snap..Build.
-enum class PipelineStage { Snap, Curve, Layout, Build, Merge, Output, Check };
-
 struct PipelineOptions {
   bool build_output = true;  // build the output mesh (the editor can draw base + patch instead)
   bool check_output = true;  // closed/manifold check of the output mesh (O(output), needs it built)
@@ -108,8 +105,12 @@ struct PipelineResult {
 // larger than the bbox diagonal, text off a boundary or over the curve's end, a
 // non-manifold region under the text, outlines that bound no consistent region) throws
 // InputError with a specific message; options.cancel stops it with Cancelled.
+// `fronts` (empty, or one per item): item i starts from fronts[i] when it is complete (the
+// editor's preview of the same item, update_item_front), skipping its Snap, Curve and Layout
+// stages; a null or incomplete entry is computed here. A front must be current for its item.
 PipelineResult run_pipeline(const PipelineMesh& mesh, const std::vector<ProjectItem>& items,
-                            FontCache& fonts, const PipelineOptions& options = {});
+                            FontCache& fonts, const PipelineOptions& options = {},
+                            const std::vector<std::shared_ptr<const ItemFront>>& fronts = {});
 
 // The output mesh of a built result (what options.build_output adds): base + merged patch,
 // or the text solids alone for a text-only patch, with output_text_faces and the output

@@ -1,6 +1,7 @@
 #include "editor/app/build_job.h"
 
 #include <chrono>
+#include <cstdint>
 
 #include "core/base/errors.h"
 
@@ -80,7 +81,14 @@ void BuildJob::loop() {
     bool cancelled = false;
     auto t0 = std::chrono::steady_clock::now();
     try {
-      out.result = run_pipeline(*req.mesh, req.items, fonts_, req.options);
+      if (req.built) {
+        throw_if_cancelled(req.options.cancel);
+        if (req.options.on_stage) req.options.on_stage(PipelineStage::Output, SIZE_MAX);
+        out.result = *req.built;
+        build_output(*req.mesh, out.result);
+      } else {
+        out.result = run_pipeline(*req.mesh, req.items, fonts_, req.options, req.fronts);
+      }
       out.ok = true;
     } catch (const Cancelled&) {
       cancelled = true;

@@ -1,4 +1,5 @@
-// The cut-and-offset build on a worker thread (docs/ARCHITECTURE.md, "The editor's threads").
+// The cut-and-offset build on a worker thread (docs/ARCHITECTURE.md, "The editor's threads"):
+// the editor has one for the build it shows and one for exports.
 // request() replaces any pending request and cancels the running run through
 // PipelineOptions::cancel: core stops at its next checkpoint (between stages, and between
 // build_text's steps) and the newest request starts at once. A cancelled run delivers
@@ -23,6 +24,12 @@ namespace geotext::editor {
 struct BuildRequest {
   std::shared_ptr<const PipelineMesh> mesh;
   std::vector<ProjectItem> items;  // items with enough curve points
+  // Empty, or per item its preview (the worker starts from it: run_pipeline's `fronts`).
+  std::vector<std::shared_ptr<const ItemFront>> fronts;
+  // Set: a result built before (without its output mesh); the worker only builds its output
+  // (build_output, the Output stage) instead of running the pipeline: an export of the
+  // build on screen. `items` and `fronts` are unused then.
+  std::shared_ptr<const PipelineResult> built;
   PipelineOptions options;         // build_output false for the live preview; `cancel` is
                                    // the job's own (any given one is replaced)
   uint64_t revision = 0;           // the document revision these inputs come from

@@ -5,40 +5,50 @@
 
 namespace geotext::editor {
 
-ExportPlan make_export_plan(const PipelineMesh& mesh, std::vector<ProjectItem> items,
-                            bool text_only, const std::filesystem::path& path, FontCache& fonts) {
-  ExportPlan plan;
-  plan.path = path;
-  if (text_only)
-    for (auto& it : items) {
-      it.text_only = true;
-      if (it.offset == 0) it.offset = 0.1 * it.size;  // a solid needs a thickness
-    }
-  if (items.empty()) {
-    if (text_only) throw InputError("there is no text to export: click a curve first");
-    return plan;
+std::vector<ProjectItem> text_only_items(std::vector<ProjectItem> items) {
+  for (auto& it : items) {
+    it.text_only = true;
+    if (it.offset == 0) it.offset = 0.1 * it.size;  // a solid needs a thickness
   }
-  PipelineOptions po;
-  po.check_output = false;
+  return items;
+}
+
+BuildRequest export_request(std::shared_ptr<const PipelineMesh> mesh,
+                            std::shared_ptr<const PipelineResult> built) {
+  BuildRequest req;
+  req.mesh = std::move(mesh);
+  req.built = std::move(built);
+  return req;
+}
+
+BuildRequest text_only_export_request(std::shared_ptr<const PipelineMesh> mesh,
+                                      const std::vector<ProjectItem>& items,
+                                      std::vector<ItemPreview> fronts) {
+  if (items.empty()) throw InputError("there is no text to export: click a curve first");
+  BuildRequest req;
+  req.mesh = std::move(mesh);
+  req.items = text_only_items(items);
+  req.fronts = std::move(fronts);
+  req.options.check_output = false;
   // The panel already shows the largest valid offset of the live build; the export only
   // needs the verdict, and the bisection would cost ten more builds per invalid item.
-  po.find_max_valid_offset = false;
-  plan.result = run_pipeline(mesh, items, fonts, po);
+  req.options.find_max_valid_offset = false;
+  return req;
+}
+
+ExportPlan export_plan(const std::filesystem::path& path, PipelineResult result) {
+  ExportPlan plan;
+  plan.path = path;
+  plan.result = std::move(result);
   plan.has_text = true;
   plan.valid_solid = plan.result.report.valid_solid;
   plan.invalid_reason = plan.result.report.invalid_reason;
   return plan;
 }
 
-ExportPlan export_plan_from_build(const PipelineMesh& mesh, PipelineResult built,
-                                  const std::filesystem::path& path) {
+ExportPlan base_mesh_plan(const std::filesystem::path& path) {
   ExportPlan plan;
   plan.path = path;
-  plan.result = std::move(built);
-  build_output(mesh, plan.result);
-  plan.has_text = true;
-  plan.valid_solid = plan.result.report.valid_solid;
-  plan.invalid_reason = plan.result.report.invalid_reason;
   return plan;
 }
 

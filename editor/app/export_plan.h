@@ -1,16 +1,20 @@
-// Exporting from the editor (File > Export..., Export text only..., Ctrl+E) in two steps,
-// so that an invalid solid is never written without the user's word: a plan holds the
-// output and says whether it is a valid solid (the exact check of core/patch, as the CLI's
-// refuse_invalid_solid uses it); the editor asks when it is not, and write_export writes
-// the planned file. Export takes the worker's build (export_plan_from_build); a text-only
-// export, whose items differ from the ones shown, is built by make_export_plan.
+// Exporting from the editor (File > Export..., Export text only..., Ctrl+E) without any
+// pipeline stage on the UI thread (docs/ARCHITECTURE.md, "The editor's threads"): the export
+// worker (a second BuildJob) gets an export_request, either the build on screen (only its
+// output mesh is made) or a text-only build started from the previews; what it delivers
+// becomes a plan that says whether the file is a valid solid (the exact check of
+// core/patch, as the CLI's refuse_invalid_solid uses it). The editor asks when it is not,
+// and write_export writes the planned file.
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/project/pipeline.h"
+#include "editor/app/build_job.h"
+#include "editor/app/live_preview.h"
 
 namespace geotext::editor {
 
@@ -22,18 +26,25 @@ struct ExportPlan {
   std::string invalid_reason;  // !valid_solid: report.invalid_reason (one sentence)
 };
 
-// Builds what exporting `items` (buildable ones) of `mesh` to `path` writes. text_only:
-// every item becomes a separate text solid, an imprint one 0.1 x its size thick. Throws
-// InputError as run_pipeline does, and when text_only has no text; an invalid solid is
-// returned, not thrown.
-ExportPlan make_export_plan(const PipelineMesh& mesh, std::vector<ProjectItem> items,
-                            bool text_only, const std::filesystem::path& path, FontCache& fonts);
+// The items of a text-only export: each a separate text solid, an imprint one 0.1 x its size
+// thick. Their fronts stay current (text_only and the offset are the patch stage's alone).
+std::vector<ProjectItem> text_only_items(std::vector<ProjectItem> items);
 
-// The plan for exporting a result the worker built (BuildJob, without the output mesh):
-// its merged patch applied to the base, the verdict from its report. Nothing is rebuilt,
-// so the file is the solid the editor shows.
-ExportPlan export_plan_from_build(const PipelineMesh& mesh, PipelineResult built,
-                                  const std::filesystem::path& path);
+// Exporting the build on screen: `built` (BuildJob's result, without the output mesh) gets
+// its output made on the worker; nothing is rebuilt, so the file is the solid the editor
+// shows.
+BuildRequest export_request(std::shared_ptr<const PipelineMesh> mesh,
+                            std::shared_ptr<const PipelineResult> built);
+// Exporting text only: `items` (buildable ones, with their previews in `fronts`) built as
+// text solids from their fronts. Throws InputError when there is no text.
+BuildRequest text_only_export_request(std::shared_ptr<const PipelineMesh> mesh,
+                                      const std::vector<ProjectItem>& items,
+                                      std::vector<ItemPreview> fronts);
+
+// The plan for what the export worker delivered (its output built).
+ExportPlan export_plan(const std::filesystem::path& path, PipelineResult result);
+// The plan for a document without buildable text: the base mesh as it is, not judged.
+ExportPlan base_mesh_plan(const std::filesystem::path& path);
 
 // Writes the planned file (text faces marked, save_mesh's formats). Throws IoError as
 // save_mesh does; nothing is left behind then.

@@ -1,64 +1,50 @@
-// Keeps the layout preview of every text item up to date with the document, doing only
-// the work an edit needs: an unchanged item is skipped; an item whose curve moved re-runs
-// the placement curve and the layout but keeps its shaped text; a text or font change
-// re-shapes; a layout option (size, spacing, ...) re-runs the layout alone; an offset change
-// touches nothing here (it is the build's). This is what the UI thread does per frame while
-// a point is dragged, so the editor on a 350k-face mesh keeps up with the mouse: nothing here
-// is O(mesh) (docs/BENCHMARKS.md, "Editor: live preview on 350k faces").
+// The layout preview of every text item, kept up to date with the document by core's
+// staged items (core/project/staged_items.h): per edit only the stages it touched re-run,
+// and an offset change re-runs nothing here (it is the build's). This is what the UI thread
+// does per frame while a point is dragged, so nothing here is O(mesh) (docs/BENCHMARKS.md,
+// "Editor: live preview on 350k faces"). The build worker starts from these fronts.
 #pragma once
 
 #include <cstddef>
-#include <cstdint>
-#include <string>
+#include <memory>
 #include <vector>
 
 #include "core/project/pipeline.h"
-#include "editor/app/item_preview.h"
+#include "core/project/staged_items.h"
 
 namespace geotext::editor {
 
-// How often each stage ran since construction (observable in tests; never reset by clear).
-struct LivePreviewCounters {
-  uint64_t curves = 0;   // snap + placement curve
-  uint64_t shapes = 0;   // font lookup + HarfBuzz shaping
-  uint64_t layouts = 0;  // layout_text
-};
+// What the editor draws for an item: its front half as far as it got.
+using ItemPreview = std::shared_ptr<const ItemFront>;
+
+// The stage options of the live preview: missing glyphs are data (a warning while editing,
+// refused by the build), too few points is an empty preview rather than an error.
+FrontOptions preview_front_options();
 
 class LivePreview {
  public:
+  LivePreview() : staged_(preview_front_options()) {}
   // Brings previews() up to date with `items` on `mesh`; returns how many items were
   // recomputed. Call clear() first when the mesh changes.
-  size_t update(const PipelineMesh& mesh, const std::vector<ProjectItem>& items);
-  void clear();  // forget every preview (a new mesh or document)
+  size_t update(const PipelineMesh& mesh, const std::vector<ProjectItem>& items) {
+    return staged_.update(mesh, items, fonts_);
+  }
+  void clear() { staged_.clear(); }  // forget every preview (a new mesh or document)
 
-  const std::vector<ItemPreview>& previews() const { return previews_; }
-  const LivePreviewCounters& counters() const { return counters_; }
+  const std::vector<ItemPreview>& previews() const { return staged_.fronts(); }
+  const StageRuns& counters() const { return staged_.runs(); }
 
  private:
-  struct Slot {
-    bool valid = false;  // `input` is what previews_[i] was computed from
-    ProjectItem input;
-    bool shaped = false;  // `run` (or `shape_error`) is the shaping of shaped_font/text
-    std::string shaped_font, shaped_text, shape_error;
-    GlyphRun run;
-  };
-  void layout_stage(const PipelineMesh& mesh, const ProjectItem& item, Slot& slot,
-                    ItemPreview& p);
-  std::vector<ItemPreview> previews_;
-  std::vector<Slot> slots_;
+  StagedItems staged_;
   FontCache fonts_;  // the UI thread's own (the build worker has another)
-  LivePreviewCounters counters_;
 };
-
-}  // namespace geotext::editor
-
-namespace geotext::editor {
 
 // The items the build worker gets: those whose preview laid the text out without an error
 // or a missing glyph (the others show their message instead). `index` receives their
-// positions in `items`.
+// positions in `items`, `fronts` their previews (the worker starts from them).
 std::vector<ProjectItem> buildable_items(const std::vector<ProjectItem>& items,
                                          const std::vector<ItemPreview>& previews,
-                                         std::vector<size_t>* index = nullptr);
+                                         std::vector<size_t>* index = nullptr,
+                                         std::vector<ItemPreview>* fronts = nullptr);
 
 }  // namespace geotext::editor

@@ -26,10 +26,10 @@ void build_overlay_lines(const MeshGeometry& geom, const std::vector<ProjectItem
   std::vector<Vec3> pts;
   for (size_t i = 0; i < items.size() && i < previews.size(); ++i) {
     const bool sel = i == view.selected_item;
-    const ItemPreview& pv = previews[i];
+    const ItemFront& pv = *previews[i];
     if (view.curve) {
-      if (pv.has_curve) {
-        polyline(out, pv.curve.positions, pv.curve.closed,
+      if (pv.curve) {
+        polyline(out, pv.curve->curve.positions, pv.curve->curve.closed,
                  sel ? rgba(0.2f, 0.85f, 1.0f) : rgba(0.2f, 0.55f, 0.7f));
       } else {
         pts.clear();
@@ -37,8 +37,8 @@ void build_overlay_lines(const MeshGeometry& geom, const std::vector<ProjectItem
         polyline(out, pts, false, rgba(0.6f, 0.6f, 0.6f));
       }
     }
-    if (pv.has_text) {
-      for (const MappedGlyph& g : pv.text.glyphs) {
+    if (pv.text) {
+      for (const MappedGlyph& g : pv.text->glyphs) {
         if (view.outlines)
           for (const MappedContour& c : g.contours) {
             pts.clear();

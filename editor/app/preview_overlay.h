@@ -13,7 +13,7 @@
 
 #include "core/geodesic/mesh_geometry.h"
 #include "core/project/project.h"
-#include "editor/app/item_preview.h"
+#include "editor/app/live_preview.h"
 
 namespace geotext::editor {
 

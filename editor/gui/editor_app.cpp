@@ -122,10 +122,6 @@ void EditorApp::adopt(LoadedScene scene) {
   }
 }
 
-std::vector<ProjectItem> EditorApp::buildable_items(std::vector<size_t>* index) const {
-  return editor::buildable_items(doc_.project().items, previews_, index);
-}
-
 void EditorApp::update_previews() {
   if (!mesh_) return;
   const auto& items = doc_.project().items;
@@ -139,7 +135,8 @@ void EditorApp::request_build() {
   requested_revision_ = doc_.revision();
   editor::BuildRequest req;
   req.mesh = mesh_;
-  req.items = buildable_items(&requested_items_);
+  requested_items_.clear();
+  req.items = editor::buildable_items(doc_.project().items, previews_, &requested_items_, &req.fronts);
   req.options.build_output = false;  // the editor draws base + patch
   req.options.check_output = false;
   req.revision = doc_.revision();
@@ -183,6 +180,7 @@ void EditorApp::settle() {
   update_previews();
   request_build();
   take_build();
+  take_export();
   build_overlay();
 }
 
@@ -247,8 +245,8 @@ int EditorApp::point_under_cursor(double x, double y, size_t* item) const {
 
 int EditorApp::insert_index(size_t item, const Vec3& at) const {
   const auto& curve = doc_.project().items[item].curve;
-  if (item >= previews_.size() || !previews_[item].has_curve) return static_cast<int>(curve.size());
-  const PlacementCurve& c = previews_[item].curve;
+  if (item >= previews_.size() || !previews_[item]->curve) return static_cast<int>(curve.size());
+  const PlacementCurve& c = previews_[item]->curve->curve;
   size_t best = 0;
   double best_d = 1e300;
   for (size_t i = 0; i < c.positions.size(); ++i) {
@@ -485,6 +483,7 @@ void EditorApp::frame() {
   const double cpu1 = editor::thread_cpu_ms();
   request_build();
   take_build();
+  take_export();
   frame_record_.preview_cpu_ms = cpu1 - cpu0;
   frame_record_.patch_cpu_ms = editor::thread_cpu_ms() - cpu1;
   build_overlay();

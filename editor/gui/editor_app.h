@@ -21,7 +21,6 @@
 #include "editor/app/document.h"
 #include "editor/app/export_plan.h"
 #include "editor/app/frame_log.h"
-#include "editor/app/item_preview.h"
 #include "editor/app/live_preview.h"
 #include "editor/app/preview_overlay.h"
 #include "editor/gui/file_browser.h"
@@ -86,7 +85,6 @@ class EditorApp {
   int insert_index(size_t item, const Vec3& at) const;
   void delete_selected_point();
   size_t ensure_item();
-  std::vector<ProjectItem> buildable_items(std::vector<size_t>* index = nullptr) const;
   // editor_panels.cpp
   void draw_ui();
   void draw_menu();
@@ -104,6 +102,7 @@ class EditorApp {
   void save_to(const std::filesystem::path& path);
   // Builds the export; an invalid solid waits in pending_export_ for the user's answer.
   void export_to(const std::filesystem::path& path, bool text_only);
+  void take_export();  // plans and writes what the export worker delivered
   void write_planned_export(const editor::ExportPlan& plan);
   void screenshot_ui();
   void handle_browser_result(const std::filesystem::path& p);
@@ -145,6 +144,8 @@ class EditorApp {
   bool have_result_ = false;
   PipelineResult built_;                 // the worker's last result: its patch and report
   std::optional<std::filesystem::path> export_after_build_;  // Export asked while a build ran
+  editor::BuildJob export_job_;                    // makes export outputs off the UI thread
+  std::optional<std::filesystem::path> exporting_;  // the file export_job_ is making
   std::vector<size_t> result_items_;     // ... and of built_.report's items
   std::string build_error_;
   double build_wall_ms_ = 0.0;

@@ -69,13 +69,18 @@ void EditorApp::save_to(const fs::path& path) {
   }
 }
 
+// Nothing of the pipeline runs here: the export worker makes the output (docs/ARCHITECTURE.md,
+// "The editor's threads") and take_export() plans and writes what it delivers.
 void EditorApp::export_to(const fs::path& path, bool text_only) {
   try {
-    editor::ExportPlan plan;
-    std::vector<ProjectItem> items = buildable_items();
-    if (text_only || items.empty()) {
-      FontCache fonts;
-      plan = editor::make_export_plan(*mesh_, std::move(items), text_only, path, fonts);
+    std::vector<editor::ItemPreview> fronts;
+    std::vector<ProjectItem> items =
+        editor::buildable_items(doc_.project().items, previews_, nullptr, &fronts);
+    if (text_only) {
+      export_job_.request(editor::text_only_export_request(mesh_, items, std::move(fronts)));
+    } else if (items.empty()) {
+      write_planned_export(editor::base_mesh_plan(path));
+      return;
     } else if (job_.busy() || patch_stale_ || requested_revision_ != doc_.revision()) {
       // The worker is building what the view will show: export that when it arrives.
       export_after_build_ = path;
@@ -85,17 +90,33 @@ void EditorApp::export_to(const fs::path& path, bool text_only) {
       message("not exported: " + (build_error_.empty() ? std::string("the text did not build") : build_error_), true);
       return;
     } else {
-      plan = editor::export_plan_from_build(*mesh_, built_, path);
+      export_job_.request(
+          editor::export_request(mesh_, std::make_shared<const PipelineResult>(built_)));
     }
-    if (!plan.valid_solid) {
-      // Nothing invalid is written without the user's word (the CLI's --allow-intersections).
-      pending_export_ = std::move(plan);
-      return;
-    }
-    write_planned_export(plan);
+    exporting_ = path;
+    message("exporting " + path.string() + "...");
   } catch (const InputError& e) {
     message(e.what(), true);
   }
+}
+
+void EditorApp::take_export() {
+  if (!exporting_) return;
+  auto out = interactive_ ? export_job_.take() : export_job_.wait();
+  if (!out) return;
+  const fs::path path = *exporting_;
+  exporting_.reset();
+  if (!out->ok) {
+    message("not exported: " + out->error, true);
+    return;
+  }
+  editor::ExportPlan plan = editor::export_plan(path, std::move(out->result));
+  if (!plan.valid_solid) {
+    // Nothing invalid is written without the user's word (the CLI's --allow-intersections).
+    pending_export_ = std::move(plan);
+    return;
+  }
+  write_planned_export(plan);
 }
 
 void EditorApp::write_planned_export(const editor::ExportPlan& plan) {

@@ -328,14 +328,15 @@ void EditorApp::draw_item_editor(size_t i) {
   ImGui::SameLine();
   if (ImGui::Button("Clear curve"))
     doc_.edit("clear curve", [&](Project& p) { p.items[i].curve.clear(); });
-  if (i < previews_.size() && !previews_[i].error.empty()) {
+  const ItemFront* pv = i < previews_.size() ? previews_[i].get() : nullptr;
+  if (pv && !pv->error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.35f, 1));
-    ImGui::TextWrapped("%s", previews_[i].error.c_str());
+    ImGui::TextWrapped("%s", pv->error.c_str());
     ImGui::PopStyleColor();
   }
-  if (i < previews_.size() && !previews_[i].text.missing.empty()) {
+  if (pv && pv->text && !pv->text->missing.empty()) {
     std::string m;
-    for (const auto& s : previews_[i].text.missing) m += s + " ";
+    for (const auto& s : pv->text->missing) m += s + " ";
     ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "missing glyphs: %s", m.c_str());
   }
   draw_validity(i);
@@ -380,7 +381,7 @@ void EditorApp::draw_status_bar() {
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
   ImGui::Begin("##status", nullptr, flags);
   double curve_ms = 0, layout_ms = 0;
-  for (const auto& p : previews_) curve_ms += p.curve_ms, layout_ms += p.layout_ms;
+  for (const auto& p : previews_) curve_ms += p->curve_ms(), layout_ms += p->shape_ms + p->layout_ms;
   ImGui::Text("curve %.1f ms | layout %.1f ms", curve_ms, layout_ms);
   ImGui::SameLine();
   if (job_.busy() || patch_stale_) {
@@ -398,8 +399,12 @@ void EditorApp::draw_status_bar() {
     for (const auto& w : built_.report.warnings) warnings.push_back(&w);
   } else {
     for (const auto& p : previews_) {
-      for (const auto& w : p.curve.warnings) warnings.push_back(&w);
-      for (const auto& w : p.text.warnings) warnings.push_back(&w);
+      if (p->curve) {
+        for (const auto& w : p->curve->snapped.warnings) warnings.push_back(&w);
+        for (const auto& w : p->curve->curve.warnings) warnings.push_back(&w);
+      }
+      if (p->text)
+        for (const auto& w : p->text->warnings) warnings.push_back(&w);
     }
   }
   if (!warnings.empty()) {

@@ -102,7 +102,7 @@ void report(benchmark::State& state, const StepTimes& t, const editor::LivePrevi
   state.counters["curves_per_step"] = static_cast<double>(live.counters().curves) / double(steps);
   state.counters["shapes"] = static_cast<double>(live.counters().shapes);
   const auto& pv = live.previews();
-  state.counters["text_ok"] = !pv.empty() && pv[0].has_text && pv[0].error.empty();
+  state.counters["text_ok"] = !pv.empty() && pv[0]->complete();
   state.SetLabel(scene().model);
 }
 
@@ -139,7 +139,7 @@ void BM_DragStep(benchmark::State& state, bool with_worker) {
     auto t3 = Clock::now();
     editor::BuildRequest req;
     req.mesh = sc.mesh;
-    req.items = editor::buildable_items(doc.project().items, live.previews());
+    req.items = editor::buildable_items(doc.project().items, live.previews(), nullptr, &req.fronts);
     req.options.build_output = false;
     req.options.check_output = false;
     req.revision = doc.revision();
@@ -172,7 +172,7 @@ void BM_DragStages(benchmark::State& state) {
   const PipelineMesh& pm = *sc.mesh;
   ProjectItem item = sc.item;
   FontCache fonts;
-  const GlyphRun run = shape_text(fonts.get(item.font), item.text, editor::preview_shape_options());
+  const GlyphRun run = shape_item(fonts, item, editor::preview_front_options().shape);
   std::vector<double> curve, layout, outline_points;
   int64_t step = 0;
   for (auto _ : state) {
@@ -181,14 +181,14 @@ void BM_DragStages(benchmark::State& state) {
     if (auto hit = pm.query.pick(ray.origin, ray.dir))
       item.curve[1] = editor::curve_point(hit->point, hit->position);
     double c0 = editor::thread_cpu_ms();
-    editor::ItemPreview p = editor::preview_curve(pm, item);
+    const ItemCurve ic = make_item_curve(pm, item);
     double c1 = editor::thread_cpu_ms();
-    if (p.has_curve) editor::preview_layout(pm, item, run, p);
+    const MappedText text = layout_item(pm, item, ic.curve, run);
     double c2 = editor::thread_cpu_ms();
     curve.push_back(c1 - c0);
     layout.push_back(c2 - c1);
     size_t n = 0;
-    for (const auto& g : p.text.glyphs)
+    for (const auto& g : text.glyphs)
       for (const auto& c : g.contours) n += c.path.points.size();
     outline_points.push_back(static_cast<double>(n));
   }

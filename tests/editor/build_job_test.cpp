@@ -12,7 +12,7 @@
 
 #include "core/mesh/make_shapes.h"
 #include "editor/app/commands.h"
-#include "editor/app/item_preview.h"
+#include "editor/app/live_preview.h"
 
 namespace geotext::editor {
 namespace {
@@ -36,34 +36,70 @@ ProjectItem item_on_sphere(double offset) {
   return it;
 }
 
+ItemPreview preview_of(const ProjectItem& it, FontCache& fonts) {
+  return update_item_front(*sphere(), it, fonts, preview_front_options());
+}
+
 TEST(ItemPreview, LaysTextOutOnTheCurve) {
   FontCache fonts;
-  ItemPreview p = preview_item(*sphere(), item_on_sphere(0.02), fonts);
-  EXPECT_TRUE(p.error.empty()) << p.error;
-  ASSERT_TRUE(p.has_curve);
-  ASSERT_TRUE(p.has_text);
-  EXPECT_NEAR(p.curve.length, 1.2, 0.05);  // arc of 1.2 rad on the unit sphere
-  EXPECT_EQ(p.text.glyphs.size(), 2u);
-  for (const auto& g : p.text.glyphs) EXPECT_FALSE(g.contours.empty());
+  ItemPreview p = preview_of(item_on_sphere(0.02), fonts);
+  EXPECT_TRUE(p->error.empty()) << p->error;
+  ASSERT_TRUE(p->curve);
+  ASSERT_TRUE(p->text);
+  EXPECT_TRUE(p->complete());
+  EXPECT_NEAR(p->curve->curve.length, 1.2, 0.05);  // arc of 1.2 rad on the unit sphere
+  EXPECT_EQ(p->text->glyphs.size(), 2u);
+  for (const auto& g : p->text->glyphs) EXPECT_FALSE(g.contours.empty());
 }
 
 TEST(ItemPreview, TooFewPointsIsNotAnError) {
   FontCache fonts;
   ProjectItem it = item_on_sphere(0.0);
   it.curve.resize(1);
-  ItemPreview p = preview_item(*sphere(), it, fonts);
-  EXPECT_FALSE(p.has_curve);
-  EXPECT_TRUE(p.error.empty());
+  ItemPreview p = preview_of(it, fonts);
+  EXPECT_FALSE(p->curve);
+  EXPECT_TRUE(p->error.empty());
+  EXPECT_FALSE(p->complete());
 }
 
 TEST(ItemPreview, BadInputBecomesAMessage) {
   FontCache fonts;
   ProjectItem it = item_on_sphere(0.0);
   it.size = 5.0;  // far longer than the curve
-  ItemPreview p = preview_item(*sphere(), it, fonts);
-  EXPECT_TRUE(p.has_curve);
-  EXPECT_FALSE(p.has_text);
-  EXPECT_FALSE(p.error.empty());
+  ItemPreview p = preview_of(it, fonts);
+  EXPECT_TRUE(p->curve);
+  EXPECT_FALSE(p->text);
+  EXPECT_FALSE(p->error.empty());
+  EXPECT_TRUE(p->failure);
+}
+
+// The worker starts from the preview's front half: given the item's preview it runs no
+// Snap, Curve or Layout stage, and builds the same patch as a run from scratch.
+TEST(BuildJob, StartsFromThePreviewsFront) {
+  FontCache fonts;
+  const ProjectItem it = item_on_sphere(0.02);
+  BuildJob job;
+  std::vector<PipelineStage> stages;  // written by the worker, read after wait()
+  BuildRequest req;
+  req.mesh = sphere();
+  req.items = {it};
+  req.fronts = {preview_of(it, fonts)};
+  req.options.build_output = false;
+  req.options.on_stage = [&](PipelineStage s, size_t) { stages.push_back(s); };
+  job.request(req);
+  auto from_front = job.wait();
+  ASSERT_TRUE(from_front && from_front->ok) << (from_front ? from_front->error : "");
+  EXPECT_EQ(stages, (std::vector<PipelineStage>{PipelineStage::Build, PipelineStage::Merge}));
+
+  stages.clear();
+  req.fronts.clear();
+  job.request(req);
+  auto scratch = job.wait();
+  ASSERT_TRUE(scratch && scratch->ok);
+  EXPECT_EQ(stages.front(), PipelineStage::Snap);
+  EXPECT_EQ(from_front->result.patch.faces, scratch->result.patch.faces);
+  EXPECT_EQ(from_front->result.patch.vertices, scratch->result.patch.vertices);
+  EXPECT_EQ(from_front->result.report.valid_solid, scratch->result.report.valid_solid);
 }
 
 TEST(BuildJob, BuildsThePatchOffTheCallingThread) {

@@ -50,7 +50,7 @@ TEST(LivePreview, FirstUpdateRunsEveryStageOnce) {
   LivePreview live;
   EXPECT_EQ(live.update(sphere(), {item()}), 1u);
   ASSERT_EQ(live.previews().size(), 1u);
-  EXPECT_TRUE(live.previews()[0].has_text) << live.previews()[0].error;
+  EXPECT_TRUE(live.previews()[0]->complete()) << live.previews()[0]->error;
   EXPECT_EQ(live.counters().curves, 1u);
   EXPECT_EQ(live.counters().shapes, 1u);
   EXPECT_EQ(live.counters().layouts, 1u);
@@ -79,16 +79,18 @@ TEST(LivePreview, DragStepsRebuildCurveAndLayoutButNeverReshape) {
 
   // The kept state gives what a from-scratch preview of the moved item gives.
   FontCache fonts;
-  ItemPreview fresh = preview_item(sphere(), doc.project().items[0], fonts);
-  const ItemPreview& kept = live.previews()[0];
-  ASSERT_TRUE(fresh.has_text && kept.has_text);
-  EXPECT_EQ(kept.curve.positions, fresh.curve.positions);
-  ASSERT_EQ(kept.text.glyphs.size(), fresh.text.glyphs.size());
-  for (size_t g = 0; g < kept.text.glyphs.size(); ++g) {
-    ASSERT_EQ(kept.text.glyphs[g].contours.size(), fresh.text.glyphs[g].contours.size());
-    for (size_t c = 0; c < kept.text.glyphs[g].contours.size(); ++c)
-      EXPECT_EQ(kept.text.glyphs[g].contours[c].path.points.size(),
-                fresh.text.glyphs[g].contours[c].path.points.size());
+  const ItemPreview fresh_front =
+      update_item_front(sphere(), doc.project().items[0], fonts, preview_front_options());
+  const ItemFront& fresh = *fresh_front;
+  const ItemFront& kept = *live.previews()[0];
+  ASSERT_TRUE(fresh.complete() && kept.complete());
+  EXPECT_EQ(kept.curve->curve.positions, fresh.curve->curve.positions);
+  ASSERT_EQ(kept.text->glyphs.size(), fresh.text->glyphs.size());
+  for (size_t g = 0; g < kept.text->glyphs.size(); ++g) {
+    ASSERT_EQ(kept.text->glyphs[g].contours.size(), fresh.text->glyphs[g].contours.size());
+    for (size_t c = 0; c < kept.text->glyphs[g].contours.size(); ++c)
+      EXPECT_EQ(kept.text->glyphs[g].contours[c].path.points.size(),
+                fresh.text->glyphs[g].contours[c].path.points.size());
   }
 }
 
@@ -118,7 +120,7 @@ TEST(LivePreview, TextChangeReshapesAndLayoutOptionDoesNot) {
   EXPECT_EQ(live.counters().shapes, 2u);
   EXPECT_EQ(live.counters().curves, 1u);
   EXPECT_EQ(live.counters().layouts, 3u);
-  EXPECT_EQ(live.previews()[0].text.glyphs.size(), 3u);
+  EXPECT_EQ(live.previews()[0]->text->glyphs.size(), 3u);
 }
 
 TEST(LivePreview, ErrorsClearWhenTheInputIsFixed) {
@@ -126,23 +128,23 @@ TEST(LivePreview, ErrorsClearWhenTheInputIsFixed) {
   ProjectItem it = item();
   it.size = 5.0;  // far longer than the curve: a layout error
   live.update(sphere(), {it});
-  EXPECT_TRUE(live.previews()[0].has_curve);
-  EXPECT_FALSE(live.previews()[0].has_text);
-  EXPECT_FALSE(live.previews()[0].error.empty());
+  EXPECT_TRUE(live.previews()[0]->curve);
+  EXPECT_FALSE(live.previews()[0]->text);
+  EXPECT_FALSE(live.previews()[0]->error.empty());
   it.size = 0.3;
   live.update(sphere(), {it});
-  EXPECT_TRUE(live.previews()[0].has_text);
-  EXPECT_TRUE(live.previews()[0].error.empty()) << live.previews()[0].error;
+  EXPECT_TRUE(live.previews()[0]->text);
+  EXPECT_TRUE(live.previews()[0]->error.empty()) << live.previews()[0]->error;
 
   it.font = "/nonexistent/font.ttf";  // a shaping error
   live.update(sphere(), {it});
-  EXPECT_FALSE(live.previews()[0].has_text);
-  EXPECT_NE(live.previews()[0].error.find("font.ttf"), std::string::npos)
-      << live.previews()[0].error;
+  EXPECT_FALSE(live.previews()[0]->text);
+  EXPECT_NE(live.previews()[0]->error.find("font.ttf"), std::string::npos)
+      << live.previews()[0]->error;
   it.font = "";
   live.update(sphere(), {it});
-  EXPECT_TRUE(live.previews()[0].has_text);
-  EXPECT_TRUE(live.previews()[0].error.empty());
+  EXPECT_TRUE(live.previews()[0]->text);
+  EXPECT_TRUE(live.previews()[0]->error.empty());
 }
 
 TEST(LivePreview, RemovingAnItemShiftsThePreviews) {
@@ -152,7 +154,7 @@ TEST(LivePreview, RemovingAnItemShiftsThePreviews) {
   live.update(sphere(), {a, b});
   live.update(sphere(), {b});
   ASSERT_EQ(live.previews().size(), 1u);
-  EXPECT_EQ(live.previews()[0].text.glyphs.size(), 3u);
+  EXPECT_EQ(live.previews()[0]->text->glyphs.size(), 3u);
 }
 
 TEST(LivePreview, BuildableItemsSkipErrorsAndShortCurves) {
@@ -172,14 +174,14 @@ TEST(PreviewOverlay, HoldsExactlyThePreviewsLinesAndPoints) {
   ProjectItem it = item();
   LivePreview live;
   live.update(sphere(), {it});
-  const ItemPreview& p = live.previews()[0];
-  ASSERT_TRUE(p.has_text);
+  const ItemFront& p = *live.previews()[0];
+  ASSERT_TRUE(p.complete());
   OverlayView view;
   view.hover = Vec3(0, 0, 1);
   OverlayLines o;
   build_overlay_lines(sphere().geometry, {it}, live.previews(), view, o);
-  size_t expect = 2 * (p.curve.positions.size() - 1);  // the open curve
-  for (const auto& g : p.text.glyphs)
+  size_t expect = 2 * (p.curve->curve.positions.size() - 1);  // the open curve
+  for (const auto& g : p.text->glyphs)
     for (const auto& c : g.contours) expect += 2 * c.path.points.size();  // closed outlines
   EXPECT_EQ(o.lines.size(), expect);
   EXPECT_EQ(o.large_points.size(), it.curve.size());
@@ -189,7 +191,7 @@ TEST(PreviewOverlay, HoldsExactlyThePreviewsLinesAndPoints) {
   view.boxes = true;
   view.point_markers = false;
   build_overlay_lines(sphere().geometry, {it}, live.previews(), view, o);  // reuses `o`
-  EXPECT_EQ(o.lines.size(), expect + 8 * p.text.glyphs.size());
+  EXPECT_EQ(o.lines.size(), expect + 8 * p.text->glyphs.size());
   EXPECT_TRUE(o.large_points.empty());
   EXPECT_TRUE(o.small_points.empty());
 }

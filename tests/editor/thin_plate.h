@@ -13,11 +13,12 @@ namespace geotext::editor::test {
 
 inline constexpr double kPlateThickness = 0.1;
 
-inline const PipelineMesh& thin_plate() {
+inline std::shared_ptr<const PipelineMesh> thin_plate_ptr() {
   static auto m =
       make_pipeline_mesh(make_box({.size = {3.0, 2.0, kPlateThickness}, .subdivisions = 24}));
-  return *m;
+  return m;
 }
+inline const PipelineMesh& thin_plate() { return *thin_plate_ptr(); }
 
 // "HI" 0.4 high along the x axis on the top face, offset `offset`. Vertex normals: +z on
 // the whole flat top, so the engraving goes straight down (the smooth field would lean

@@ -1,5 +1,6 @@
-// The front half of one item's pipeline: which stages an edit makes stale, and the stage
-// functions against the whole pipeline on an analytic plane.
+// The front half of one item's pipeline: which stages an edit makes stale, the stage
+// functions against the whole pipeline on an analytic plane, the staged items that keep
+// each stage's result until an edit makes it stale, and the pipeline started from them.
 #include "core/project/item_stages.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include "core/base/errors.h"
 #include "core/mesh/make_shapes.h"
 #include "core/project/pipeline.h"
+#include "core/project/staged_items.h"
 
 namespace geotext {
 namespace {
@@ -105,6 +107,114 @@ TEST(ItemStages, PointOffTheSurfaceIsNamed) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("point #2"), std::string::npos) << e.what();
   }
+}
+
+std::shared_ptr<const PipelineMesh> plane() {
+  static auto pm =
+      make_pipeline_mesh(make_plane({.size_x = 4, .size_y = 3, .res_x = 24, .res_y = 18}));
+  return pm;
+}
+
+// Each edit re-runs its stage and the ones after it, and hands the earlier stages' parts on
+// unchanged (the same objects, not copies); an offset edit keeps the whole front.
+TEST(StagedItems, AnEditRerunsOnlyTheStagesItMakesStale) {
+  FontCache fonts;
+  StagedItems staged;
+  ProjectItem item = item_on_plane();
+  EXPECT_EQ(staged.update(*plane(), {item}, fonts), 1u);
+  const auto first = staged.fronts().at(0);
+  ASSERT_TRUE(first->complete()) << first->error;
+  EXPECT_EQ(staged.runs().curves, 1u);
+  EXPECT_EQ(staged.runs().shapes, 1u);
+  EXPECT_EQ(staged.runs().layouts, 1u);
+
+  item.offset = -0.02;  // the patch stage's alone
+  EXPECT_EQ(staged.update(*plane(), {item}, fonts), 0u);
+  EXPECT_EQ(staged.fronts()[0], first);
+
+  item.spacing = 0.1;  // layout
+  EXPECT_EQ(staged.update(*plane(), {item}, fonts), 1u);
+  const auto spaced = staged.fronts()[0];
+  EXPECT_EQ(spaced->curve, first->curve);
+  EXPECT_EQ(spaced->run, first->run);
+  EXPECT_NE(spaced->text, first->text);
+  EXPECT_EQ(staged.runs().layouts, 2u);
+
+  item.curve[1].position.y += 0.05;  // curve
+  staged.update(*plane(), {item}, fonts);
+  const auto moved = staged.fronts()[0];
+  EXPECT_NE(moved->curve, spaced->curve);
+  EXPECT_EQ(moved->run, first->run);
+  EXPECT_EQ(staged.runs().curves, 2u);
+  EXPECT_EQ(staged.runs().shapes, 1u);
+
+  item.text = "Hij";  // shape
+  staged.update(*plane(), {item}, fonts);
+  EXPECT_EQ(staged.fronts()[0]->curve, moved->curve);
+  EXPECT_NE(staged.fronts()[0]->run, first->run);
+  EXPECT_EQ(staged.fronts()[0]->text->glyphs.size(), 3u);
+  EXPECT_EQ(staged.runs().shapes, 2u);
+  EXPECT_EQ(staged.runs().layouts, 4u);
+
+  // The kept front is what a front from scratch gives.
+  const auto fresh = update_item_front(*plane(), item, fonts, {});
+  EXPECT_EQ(fresh->curve->curve.positions, staged.fronts()[0]->curve->curve.positions);
+  ASSERT_EQ(fresh->text->glyphs.size(), 3u);
+  for (size_t g = 0; g < 3; ++g)
+    EXPECT_EQ(fresh->text->glyphs[g].start_s, staged.fronts()[0]->text->glyphs[g].start_s);
+}
+
+// A stage's bad input stops the front there, keeps the earlier parts, and is not thrown;
+// the pipeline throws it with its own type.
+TEST(StagedItems, AStagesErrorIsKeptAndThePipelineThrowsIt) {
+  FontCache fonts;
+  StagedItems staged;
+  ProjectItem item = item_on_plane();
+  item.size = 10.0;  // far longer than the curve: the layout refuses it
+  staged.update(*plane(), {item}, fonts);
+  const auto& f = *staged.fronts()[0];
+  EXPECT_TRUE(f.curve && f.run);
+  EXPECT_FALSE(f.text);
+  EXPECT_FALSE(f.complete());
+  EXPECT_FALSE(f.error.empty());
+  EXPECT_THROW(std::rethrow_exception(f.failure), InputError);
+  EXPECT_THROW(run_pipeline(*plane(), {item}, fonts, {}, staged.fronts()), InputError);
+
+  item.font = "/nonexistent/font.ttf";
+  item.size = 0.5;
+  staged.update(*plane(), {item}, fonts);
+  EXPECT_FALSE(staged.fronts()[0]->run);
+  EXPECT_THROW(std::rethrow_exception(staged.fronts()[0]->failure), FontError);
+}
+
+// Started from complete fronts, the pipeline skips Snap, Curve and Layout and builds what a
+// run from scratch builds; a front whose run lacks glyphs (the preview allows them) is
+// refused as the build's own shaping refuses them.
+TEST(StagedItems, ThePipelineStartsFromCompleteFronts) {
+  FontCache fonts;
+  StagedItems staged;
+  const ProjectItem item = item_on_plane();
+  staged.update(*plane(), {item}, fonts);
+  std::vector<PipelineStage> stages;
+  PipelineOptions opt;
+  opt.on_stage = [&](PipelineStage s, size_t) { stages.push_back(s); };
+  const PipelineResult from_front = run_pipeline(*plane(), {item}, fonts, opt, staged.fronts());
+  EXPECT_EQ(stages, (std::vector<PipelineStage>{PipelineStage::Build, PipelineStage::Merge,
+                                                PipelineStage::Output, PipelineStage::Check}));
+  const PipelineResult scratch = run_pipeline(*plane(), {item}, fonts);
+  EXPECT_EQ(from_front.patch.faces, scratch.patch.faces);
+  EXPECT_EQ(from_front.patch.vertices, scratch.patch.vertices);
+  EXPECT_EQ(from_front.report.counts.text_faces, scratch.report.counts.text_faces);
+  EXPECT_EQ(from_front.report.items[0].curve_length, scratch.report.items[0].curve_length);
+
+  FrontOptions lenient;
+  lenient.shape.allow_missing = true;
+  ProjectItem odd = item;
+  odd.text = "H\xe4\xb8\x80";  // U+4E00, a CJK ideograph the bundled font lacks
+  const auto front = update_item_front(*plane(), odd, fonts, lenient);
+  ASSERT_TRUE(front->complete()) << front->error;
+  ASSERT_FALSE(front->text->missing.empty());
+  EXPECT_THROW(run_pipeline(*plane(), {odd}, fonts, {}, {front}), FontError);
 }
 
 }  // namespace
