@@ -5,7 +5,9 @@
 // (inside the drag's gesture), the layout preview (LivePreview: snap, placement curve,
 // layout; the shaped text is kept), the build request's item list, and the overlay lines.
 // The GPU upload of those lines and the draw are not here (the interactive frame log is:
-// GEOTEXT_FRAME_LOG). Results: docs/BENCHMARKS.md, "Editor: live preview on 350k faces".
+// GEOTEXT_FRAME_LOG). BM_WorkerBuild times the build worker's run for the same item, from
+// the preview's front (as BuildJob gets it) and from scratch. Results: docs/BENCHMARKS.md,
+// "Editor: live preview on 350k faces".
 //
 // The model is the 346k armadillo of the paper benchmark (armadillo_43k.ply of the test meshes
 // split once) when present, else a noisy icosphere of 327,680 faces. The cursor moves the
@@ -223,10 +225,47 @@ void BM_IdleFrame(benchmark::State& state) {
   report(state, t, live, 1);
 }
 
+// The build worker's run for the dragged item, as the editor requests it (no output mesh),
+// started from the preview's front (what BuildJob gets) or from scratch (snap, curve,
+// shaping and layout again): the difference is the front half the worker no longer repeats.
+void BM_WorkerBuild(benchmark::State& state, bool from_preview) {
+  const DragScene& sc = scene();
+  const PipelineMesh& pm = *sc.mesh;
+  const std::vector<ProjectItem> items{sc.item};
+  editor::LivePreview live;
+  live.update(pm, items);
+  std::vector<editor::ItemPreview> fronts;
+  editor::buildable_items(items, live.previews(), nullptr, &fronts);
+  if (fronts.size() != 1) state.SkipWithError("the item does not lay out");
+  PipelineOptions po;
+  po.build_output = false;
+  po.check_output = false;
+  FontCache fonts;  // the worker's own
+  std::vector<double> wall, cpu;
+  bool valid = true;
+  for (auto _ : state) {
+    const double c0 = editor::thread_cpu_ms();
+    auto t0 = Clock::now();
+    PipelineResult r = run_pipeline(pm, items, fonts, po,
+                                    from_preview ? fronts : std::vector<editor::ItemPreview>{});
+    wall.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    cpu.push_back(editor::thread_cpu_ms() - c0);
+    valid = valid && r.report.valid_solid;
+    benchmark::DoNotOptimize(r.patch.faces.data());
+  }
+  state.counters["median_ms"] = percentile(wall, 0.5);
+  state.counters["cpu_median_ms"] = percentile(cpu, 0.5);
+  state.counters["cpu_p95_ms"] = percentile(cpu, 0.95);
+  state.counters["valid_solid"] = valid ? 1 : 0;
+  state.SetLabel(sc.model);
+}
+
 BENCHMARK_CAPTURE(BM_DragStep, ui_thread_only, false)->Unit(benchmark::kMillisecond)->Iterations(240);
 BENCHMARK_CAPTURE(BM_DragStep, with_build_worker, true)->Unit(benchmark::kMillisecond)->Iterations(240);
 BENCHMARK(BM_DragStages)->Unit(benchmark::kMillisecond)->Iterations(240);
 BENCHMARK(BM_IdleFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WorkerBuild, from_preview, true)->Unit(benchmark::kMillisecond)->Iterations(40);
+BENCHMARK_CAPTURE(BM_WorkerBuild, from_scratch, false)->Unit(benchmark::kMillisecond)->Iterations(40);
 
 }  // namespace
 }  // namespace geotext
