@@ -20,8 +20,6 @@ using editor::EditorDocument;
 
 namespace {
 
-constexpr double kDragThresholdPx = 4.0;  // a press that moves less is a click
-constexpr double kPointRadiusPx = 9.0;    // a click this close to a curve point grabs it
 
 bool is_project_file(const fs::path& p) {
   std::string ext = p.extension().string();
@@ -92,9 +90,7 @@ void EditorApp::adopt(LoadedScene scene) {
   have_result_ = false;
   build_error_.clear();
   requested_revision_ = ~uint64_t(0);
-  selected_item_ = 0;
-  selected_point_ = -1;
-  hover_.reset();
+  tool_.reset();
   editor::frame_box(camera_, mesh_->geometry.bbox);
   camera_.yaw = 0.5;
   camera_.pitch = 0.3;
@@ -193,10 +189,10 @@ void EditorApp::build_overlay() {
   view.control_points = toggles_.control_points;
   view.boxes = toggles_.boxes;
   view.point_markers = interactive_;
-  view.selected_item = selected_item_;
-  view.selected_point = selected_point_;
-  view.hover_point = hover_point_;
-  if (hover_) view.hover = hover_->position;
+  view.selected_item = tool_.selected_item;
+  view.selected_point = tool_.selected_point;
+  view.hover_point = tool_.hover_point;
+  if (tool_.hover) view.hover = tool_.hover->position;
   editor::build_overlay_lines(mesh_->geometry, doc_.project().items, previews_, view,
                               overlay_lines_);
   auto copy = [](const std::vector<editor::OverlayVertex>& from, std::vector<Overlay::Vertex>& to) {
@@ -208,178 +204,28 @@ void EditorApp::build_overlay() {
   copy(overlay_lines_.large_points, overlay_.large_points);
 }
 
-std::optional<PickHit> EditorApp::pick_at(double x, double y) const {
-  if (!mesh_) return std::nullopt;
-  int w = 0, h = 0;
-  glfwGetWindowSize(window_, &w, &h);
-  editor::Ray r = editor::cursor_ray(camera_, x, y, w, h);
-  return mesh_->query.pick(r.origin, r.dir);
-}
-
-int EditorApp::point_under_cursor(double x, double y, size_t* item) const {
-  int w = 0, h = 0;
-  glfwGetWindowSize(window_, &w, &h);
-  const auto& items = doc_.project().items;
-  double best = kPointRadiusPx;
-  int found = -1;
-  // The selected item first, so its points win over overlapping ones.
-  std::vector<size_t> order;
-  if (selected_item_ < items.size()) order.push_back(selected_item_);
-  for (size_t i = 0; i < items.size(); ++i)
-    if (i != selected_item_) order.push_back(i);
-  for (size_t i : order) {
-    for (size_t k = 0; k < items[i].curve.size(); ++k) {
-      Vec3 s = editor::project_to_screen(camera_, items[i].curve[k].position, w, h);
-      if (s.z < -1 || s.z > 1) continue;
-      double d = std::hypot(s.x - x, s.y - y);
-      if (d < best) {
-        best = d;
-        found = static_cast<int>(k);
-        if (item) *item = i;
-      }
-    }
-    if (found >= 0) return found;
-  }
-  return -1;
-}
-
-int EditorApp::insert_index(size_t item, const Vec3& at) const {
-  const auto& curve = doc_.project().items[item].curve;
-  if (item >= previews_.size() || !previews_[item]->curve) return static_cast<int>(curve.size());
-  const PlacementCurve& c = previews_[item]->curve->curve;
-  size_t best = 0;
-  double best_d = 1e300;
-  for (size_t i = 0; i < c.positions.size(); ++i) {
-    double d = glm::length(c.positions[i] - at);
-    if (d < best_d) best_d = d, best = i;
-  }
-  // The span whose knots enclose the nearest sample; the new point goes between them.
-  for (size_t k = 0; k + 1 < c.knots.size(); ++k)
-    if (static_cast<int>(best) >= c.knots[k] && static_cast<int>(best) < c.knots[k + 1])
-      return static_cast<int>(k + 1);
-  return static_cast<int>(curve.size());
-}
-
-size_t EditorApp::ensure_item() {
-  if (doc_.project().items.empty()) {
-    editor::add_item(doc_, editor::default_item(mesh_ ? mesh_->geometry.bbox.diagonal() : 1.0));
-    selected_item_ = 0;
-  }
-  selected_item_ = std::min(selected_item_, doc_.project().items.size() - 1);
-  return selected_item_;
-}
-
-void EditorApp::delete_selected_point() {
-  const auto& items = doc_.project().items;
-  if (selected_item_ >= items.size() || selected_point_ < 0 ||
-      selected_point_ >= static_cast<int>(items[selected_item_].curve.size()))
-    return;
-  editor::delete_point(doc_, selected_item_, static_cast<size_t>(selected_point_));
-  selected_point_ = std::min(selected_point_,
-                             static_cast<int>(doc_.project().items[selected_item_].curve.size()) - 1);
-}
-
 void EditorApp::handle_mouse() {
   ImGuiIO& io = ImGui::GetIO();
-  double x = 0, y = 0;
-  glfwGetCursorPos(window_, &x, &y);
+  editor::MouseFrame m;
+  glfwGetCursorPos(window_, &m.x, &m.y);
   int w = 0, h = 0;
   glfwGetWindowSize(window_, &w, &h);
-  const bool over_ui = io.WantCaptureMouse && press_button_ < 0;
-  const double dx = x - last_x_, dy = y - last_y_;
-
-  if (!over_ui && !(drag_point_ && dragged_)) {
-    hover_ = pick_at(x, y);
-    size_t it = 0;
-    hover_point_ = point_under_cursor(x, y, &it);
-    if (hover_point_ >= 0 && it != selected_item_) hover_point_ = -1;
-  } else if (over_ui) {
-    hover_.reset();
-    hover_point_ = -1;
-  }
-
-  if (press_button_ < 0 && !over_ui) {
-    for (int b : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_RIGHT, GLFW_MOUSE_BUTTON_MIDDLE})
-      if (ImGui::IsMouseClicked(b == GLFW_MOUSE_BUTTON_LEFT ? 0 : b == GLFW_MOUSE_BUTTON_RIGHT ? 1 : 2)) {
-        press_button_ = b;
-        press_x_ = x, press_y_ = y;
-        dragged_ = false;
-        drag_point_ = false;
-        if (b == GLFW_MOUSE_BUTTON_LEFT) {
-          size_t it = 0;
-          int k = point_under_cursor(x, y, &it);
-          if (k >= 0) {
-            selected_item_ = it;
-            selected_point_ = k;
-            drag_point_ = true;
-          }
-        }
-        break;
-      }
-  }
-
-  if (press_button_ >= 0) {
-    const int imgui_button = press_button_ == GLFW_MOUSE_BUTTON_LEFT    ? 0
-                             : press_button_ == GLFW_MOUSE_BUTTON_RIGHT ? 1
-                                                                        : 2;
-    if (!dragged_ && std::hypot(x - press_x_, y - press_y_) > kDragThresholdPx) {
-      dragged_ = true;
-      if (drag_point_) doc_.begin_gesture("move curve point");
+  m.over_ui = io.WantCaptureMouse;
+  auto imgui_index = [](editor::MouseButton b) {
+    return b == editor::MouseButton::Left ? 0 : b == editor::MouseButton::Right ? 1 : 2;
+  };
+  for (auto b : {editor::MouseButton::Left, editor::MouseButton::Right, editor::MouseButton::Middle})
+    if (ImGui::IsMouseClicked(imgui_index(b))) {
+      m.pressed = b;
+      break;
     }
-    if (dragged_ && (dx != 0 || dy != 0)) {
-      if (press_button_ == GLFW_MOUSE_BUTTON_LEFT && drag_point_) {
-        // The point slides over the surface: re-pick under the cursor every move.
-        if (auto hit = pick_at(x, y)) {
-          editor::move_point(doc_, selected_item_, static_cast<size_t>(selected_point_),
-                             editor::curve_point(hit->point, hit->position));
-          hover_ = hit;
-        }
-      } else if (press_button_ == GLFW_MOUSE_BUTTON_LEFT) {
-        editor::orbit(camera_, dx, dy);
-      } else {
-        editor::pan(camera_, dx, dy, h);
-      }
-    }
-    if (ImGui::IsMouseReleased(imgui_button)) {
-      if (!dragged_) {
-        if (press_button_ == GLFW_MOUSE_BUTTON_LEFT && !drag_point_) {
-          if (auto hit = pick_at(x, y)) {
-            size_t item = ensure_item();
-            auto cp = editor::curve_point(hit->point, hit->position);
-            if (io.KeyCtrl && doc_.project().items[item].curve.size() >= 2) {
-              int at = insert_index(item, hit->position);
-              editor::insert_point(doc_, item, static_cast<size_t>(at), cp);
-              selected_point_ = at;
-            } else {
-              editor::append_point(doc_, item, cp);
-              selected_point_ = static_cast<int>(doc_.project().items[item].curve.size()) - 1;
-            }
-          } else {
-            selected_point_ = -1;
-          }
-        } else if (press_button_ == GLFW_MOUSE_BUTTON_RIGHT) {
-          size_t it = 0;
-          int k = point_under_cursor(x, y, &it);
-          if (k >= 0) {
-            selected_item_ = it;
-            selected_point_ = k;
-            delete_selected_point();
-          }
-        }
-      }
-      if (drag_point_ && dragged_) doc_.end_gesture();
-      press_button_ = -1;
-      dragged_ = drag_point_ = false;
-    }
-  }
-
-  if (!over_ui && io.MouseWheel != 0.0f) {
-    editor::Ray r = editor::cursor_ray(camera_, x, y, w, h);
-    Vec3 toward = hover_ ? hover_->position
-                         : r.origin + r.dir * glm::dot(camera_.target - r.origin, r.dir);
-    editor::zoom_toward(camera_, std::pow(0.85, io.MouseWheel), toward);
-  }
-  last_x_ = x, last_y_ = y;
+  // The held button's release (or the one just pressed, for a click within one frame).
+  if (auto held = tool_.held() ? tool_.held() : m.pressed)
+    if (ImGui::IsMouseReleased(imgui_index(*held))) m.released = held;
+  m.ctrl = io.KeyCtrl;
+  m.wheel = io.MouseWheel;
+  editor::CurveToolScene scene{doc_, camera_, mesh_.get(), previews_, double(w), double(h)};
+  tool_.update(scene, m);
 }
 
 bool EditorApp::key_pressed(int key, int mods) const {
@@ -424,10 +270,10 @@ void EditorApp::handle_keys() {
   if (key_pressed(GLFW_KEY_6, S)) editor::set_standard_view(camera_, editor::StandardView::Bottom);
   if (key_pressed(GLFW_KEY_5)) camera_.ortho = !camera_.ortho;
   if (key_pressed(GLFW_KEY_W)) render_.wireframe = !render_.wireframe;
-  if (key_pressed(GLFW_KEY_DELETE) || key_pressed(GLFW_KEY_BACKSPACE)) delete_selected_point();
-  if (key_pressed(GLFW_KEY_C) && selected_item_ < doc_.project().items.size())
-    editor::set_closed(doc_, selected_item_, !doc_.project().items[selected_item_].closed);
-  if (key_pressed(GLFW_KEY_ESCAPE)) selected_point_ = -1;
+  if (key_pressed(GLFW_KEY_DELETE) || key_pressed(GLFW_KEY_BACKSPACE)) tool_.delete_selected_point(doc_);
+  if (key_pressed(GLFW_KEY_C) && tool_.selected_item < doc_.project().items.size())
+    editor::set_closed(doc_, tool_.selected_item, !doc_.project().items[tool_.selected_item].closed);
+  if (key_pressed(GLFW_KEY_ESCAPE)) tool_.selected_point = -1;
   if (key_pressed(GLFW_KEY_F1)) show_help_ = !show_help_;
   if (key_pressed(GLFW_KEY_F12)) ui_screenshot_ = true;
 }
@@ -513,7 +359,7 @@ void EditorApp::frame() {
   }
   if (frame_log_) {
     timer.lap(frame_record_.update);
-    frame_record_.dragging = drag_point_ && dragged_;
+    frame_record_.dragging = tool_.dragging_point();
     frame_record_.loading = loading_.valid();
     frame_record_.overlay_vertices =
         overlay_.lines.size() + overlay_.small_points.size() + overlay_.large_points.size();

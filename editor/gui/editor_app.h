@@ -1,8 +1,9 @@
 // The interactive editor: owns the document, the view state and the GPU buffers, and calls
 // core for everything geometric: it runs the pipeline and draws what the pipeline returns
 // (docs/ARCHITECTURE.md, "The editor's threads").
-// editor_app.cpp: loading, per-frame update, overlay, input; editor_panels.cpp: the ImGui
-// windows; editor_files.cpp: open / save / export / screenshots / recent files.
+// editor_app.cpp: loading, per-frame update, overlay, keys (the mouse is the curve tool's,
+// editor/app/curve_tool.h); editor_panels.cpp: the ImGui windows; editor_files.cpp: open /
+// save / export / screenshots / recent files.
 #pragma once
 
 #include <chrono>
@@ -18,6 +19,7 @@
 #include "editor/app/autosave.h"
 #include "editor/app/build_job.h"
 #include "editor/app/camera.h"
+#include "editor/app/curve_tool.h"
 #include "editor/app/document.h"
 #include "editor/app/export_plan.h"
 #include "editor/app/frame_log.h"
@@ -80,11 +82,6 @@ class EditorApp {
   void build_overlay();
   void handle_mouse();
   void handle_keys();
-  std::optional<PickHit> pick_at(double x, double y) const;
-  int point_under_cursor(double x, double y, size_t* item) const;
-  int insert_index(size_t item, const Vec3& at) const;
-  void delete_selected_point();
-  size_t ensure_item();
   // editor_panels.cpp
   void draw_ui();
   void draw_menu();
@@ -123,15 +120,7 @@ class EditorApp {
   RenderSettings render_;
   ViewToggles toggles_;
   Overlay overlay_;
-  size_t selected_item_ = 0;
-  int selected_point_ = -1;
-  std::optional<PickHit> hover_;
-  int hover_point_ = -1;
-
-  // Mouse gesture state.
-  int press_button_ = -1;
-  double press_x_ = 0, press_y_ = 0, last_x_ = 0, last_y_ = 0;
-  bool dragged_ = false, drag_point_ = false;
+  editor::CurveTool tool_;  // clicks, drags and the selection
 
   editor::LivePreview live_;  // the layout previews, with the UI thread's own fonts
   const std::vector<editor::ItemPreview>& previews_{live_.previews()};

@@ -215,10 +215,10 @@ void EditorApp::handle_browser_result(const fs::path& p) {
       break;
     }
     case BrowserPurpose::FontFile:
-      if (selected_item_ < doc_.project().items.size()) {
-        ProjectItem it = doc_.project().items[selected_item_];
+      if (tool_.selected_item < doc_.project().items.size()) {
+        ProjectItem it = doc_.project().items[tool_.selected_item];
         it.font = fs::absolute(path).string();
-        editor::set_item(doc_, selected_item_, it, "set font file");
+        editor::set_item(doc_, tool_.selected_item, it, "set font file");
       }
       break;
     case BrowserPurpose::None: break;

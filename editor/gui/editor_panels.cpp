@@ -132,11 +132,11 @@ void EditorApp::draw_menu() {
     ImGui::Separator();
     if (ImGui::MenuItem("Add text item", nullptr, false, mesh_ != nullptr)) {
       editor::add_item(doc_, editor::default_item(mesh_->geometry.bbox.diagonal()));
-      selected_item_ = doc_.project().items.size() - 1;
-      selected_point_ = -1;
+      tool_.selected_item = doc_.project().items.size() - 1;
+      tool_.selected_point = -1;
     }
-    if (ImGui::MenuItem("Delete curve point", "Del", false, selected_point_ >= 0))
-      delete_selected_point();
+    if (ImGui::MenuItem("Delete curve point", "Del", false, tool_.selected_point >= 0))
+      tool_.delete_selected_point(doc_);
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("View")) {
@@ -179,27 +179,27 @@ void EditorApp::draw_text_panel() {
   if (ImGui::BeginListBox("##items", ImVec2(-1, ImGui::GetTextLineHeightWithSpacing() * 4))) {
     for (size_t i = 0; i < items.size(); ++i) {
       std::string label = std::to_string(i + 1) + ": " + items[i].text + "##item" + std::to_string(i);
-      if (ImGui::Selectable(label.c_str(), i == selected_item_)) {
-        selected_item_ = i;
-        selected_point_ = -1;
+      if (ImGui::Selectable(label.c_str(), i == tool_.selected_item)) {
+        tool_.selected_item = i;
+        tool_.selected_point = -1;
       }
     }
     ImGui::EndListBox();
   }
   if (ImGui::Button("Add item")) {
     editor::add_item(doc_, editor::default_item(mesh_->geometry.bbox.diagonal()));
-    selected_item_ = doc_.project().items.size() - 1;
-    selected_point_ = -1;
+    tool_.selected_item = doc_.project().items.size() - 1;
+    tool_.selected_point = -1;
   }
   ImGui::SameLine();
-  if (ImGui::Button("Remove item") && selected_item_ < items.size()) {
-    editor::remove_item(doc_, selected_item_);
-    selected_item_ = selected_item_ > 0 ? selected_item_ - 1 : 0;
-    selected_point_ = -1;
+  if (ImGui::Button("Remove item") && tool_.selected_item < items.size()) {
+    editor::remove_item(doc_, tool_.selected_item);
+    tool_.selected_item = tool_.selected_item > 0 ? tool_.selected_item - 1 : 0;
+    tool_.selected_point = -1;
   }
-  if (selected_item_ < doc_.project().items.size()) {
+  if (tool_.selected_item < doc_.project().items.size()) {
     ImGui::Separator();
-    draw_item_editor(selected_item_);
+    draw_item_editor(tool_.selected_item);
   }
   ImGui::Separator();
   ImGui::TextUnformatted("Show");
@@ -324,7 +324,7 @@ void EditorApp::draw_item_editor(size_t i) {
   if (ImGui::Checkbox("Closed curve", &closed)) editor::set_closed(doc_, i, closed);
   ImGui::SameLine();
   ImGui::Text("%zu points", doc_.project().items[i].curve.size());
-  if (ImGui::Button("Delete point")) delete_selected_point();
+  if (ImGui::Button("Delete point")) tool_.delete_selected_point(doc_);
   ImGui::SameLine();
   if (ImGui::Button("Clear curve"))
     doc_.edit("clear curve", [&](Project& p) { p.items[i].curve.clear(); });
