@@ -81,15 +81,12 @@ void EditorApp::adopt(LoadedScene scene) {
     message(scene.error, true);
     return;
   }
-  job_.cancel();
+  shown_.reset();
   mesh_ = std::move(scene.mesh);
   renderer_->set_mesh(mesh_->geometry);
   doc_.reset(std::move(scene.project), scene.project_file, scene.unsaved);
   live_.clear();
   offset_range_.clear();
-  have_result_ = false;
-  build_error_.clear();
-  requested_revision_ = ~uint64_t(0);
   tool_.reset();
   editor::frame_box(camera_, mesh_->geometry.bbox);
   camera_.yaw = 0.5;
@@ -127,48 +124,18 @@ void EditorApp::update_previews() {
 }
 
 void EditorApp::request_build() {
-  if (!mesh_ || doc_.revision() == requested_revision_) return;
-  requested_revision_ = doc_.revision();
-  editor::BuildRequest req;
-  req.mesh = mesh_;
-  requested_items_.clear();
-  req.items = editor::buildable_items(doc_.project().items, previews_, &requested_items_, &req.fronts);
-  req.options.build_output = false;  // the editor draws base + patch
-  req.options.check_output = false;
-  req.revision = doc_.revision();
-  if (req.items.empty()) {
-    job_.cancel();
+  if (shown_.request(mesh_, doc_.revision(), doc_.project().items, previews_) ==
+      editor::ShownBuild::Change::Cleared)
     renderer_->clear_patch();
-    have_result_ = false;
-    build_error_.clear();
-    return;
-  }
-  patch_stale_ = true;
-  job_.request(std::move(req));
 }
 
 void EditorApp::take_build() {
-  auto out = interactive_ ? job_.take() : job_.wait();
-  if (!out) return;
-  patch_stale_ = false;
-  build_wall_ms_ = out->wall_ms;
-  if (!out->ok) {
-    if (export_after_build_) message("not exported: " + out->error, true);
-    export_after_build_.reset();
-    build_error_ = out->error;
-    have_result_ = false;
-    renderer_->clear_patch();
-    return;
-  }
-  build_error_.clear();
-  built_ = std::move(out->result);
-  result_items_ = requested_items_;  // take() only delivers the newest request
-  have_result_ = true;
-  renderer_->set_patch(built_.patch, mesh_->geometry);
-  if (export_after_build_) {
-    const auto path = *export_after_build_;
-    export_after_build_.reset();
-    export_to(path, false);
+  switch (shown_.take(!interactive_)) {
+    case editor::ShownBuild::Change::Failed: renderer_->clear_patch(); break;
+    case editor::ShownBuild::Change::Result:
+      renderer_->set_patch(shown_.result().patch, mesh_->geometry);
+      break;
+    default: break;
   }
 }
 
@@ -320,7 +287,7 @@ void EditorApp::frame() {
   ImGui::NewFrame();
   draw_ui();
   timer.lap(frame_record_.ui);
-  if (!browser_.is_open() && !ask_quit_ && !ask_open_ && !recovery_offer_ && !pending_export_) {
+  if (!browser_.is_open() && !ask_quit_ && !ask_open_ && !recovery_offer_ && !exporter_.question()) {
     handle_mouse();
     handle_keys();
   }

@@ -17,11 +17,11 @@
 #include "core/font/font.h"
 #include "core/project/pipeline.h"
 #include "editor/app/autosave.h"
-#include "editor/app/build_job.h"
+#include "editor/app/shown_build.h"
 #include "editor/app/camera.h"
 #include "editor/app/curve_tool.h"
 #include "editor/app/document.h"
-#include "editor/app/export_plan.h"
+#include "editor/app/exporter.h"
 #include "editor/app/frame_log.h"
 #include "editor/app/live_preview.h"
 #include "editor/app/preview_overlay.h"
@@ -97,10 +97,9 @@ class EditorApp {
   void open_save_as();  // the file browser for Save project as
   // editor_files.cpp
   void save_to(const std::filesystem::path& path);
-  // Builds the export; an invalid solid waits in pending_export_ for the user's answer.
+  // Starts an export (exporter_); an invalid solid waits there for the user's answer.
   void export_to(const std::filesystem::path& path, bool text_only);
-  void take_export();  // plans and writes what the export worker delivered
-  void write_planned_export(const editor::ExportPlan& plan);
+  void take_export();  // reports what the exporter wrote, or its question
   void screenshot_ui();
   void handle_browser_result(const std::filesystem::path& p);
   void push_recent(const std::filesystem::path& p);
@@ -127,18 +126,8 @@ class EditorApp {
   editor::OverlayLines overlay_lines_;  // built GL-free, copied into overlay_
   std::unique_ptr<editor::FrameLog> frame_log_;  // GEOTEXT_FRAME_LOG
   editor::FrameRecord frame_record_;
-  editor::BuildJob job_;
-  uint64_t requested_revision_ = ~uint64_t(0);
-  std::vector<size_t> requested_items_;  // document positions of the requested build's items
-  bool have_result_ = false;
-  PipelineResult built_;                 // the worker's last result: its patch and report
-  std::optional<std::filesystem::path> export_after_build_;  // Export asked while a build ran
-  editor::BuildJob export_job_;                    // makes export outputs off the UI thread
-  std::optional<std::filesystem::path> exporting_;  // the file export_job_ is making
-  std::vector<size_t> result_items_;     // ... and of built_.report's items
-  std::string build_error_;
-  double build_wall_ms_ = 0.0;
-  bool patch_stale_ = false;
+  editor::ShownBuild shown_;  // the worker's build of the document, drawn over the base
+  editor::Exporter exporter_;  // File > Export, on its own worker
 
   std::unique_ptr<editor::Autosaver> autosave_;
   std::vector<std::filesystem::path> recent_;
@@ -153,7 +142,6 @@ class EditorApp {
   bool quit_after_save_ = false;
   std::optional<std::filesystem::path> open_after_save_;  // save-as, then open this
   std::optional<std::filesystem::path> ask_open_;          // "unsaved changes" before opening
-  std::optional<editor::ExportPlan> pending_export_;       // "not a valid solid: export anyway?"
 
   bool show_help_ = false, ask_quit_ = false, quit_now_ = false, quit_confirmed_ = false;
   std::optional<editor::Recovery> recovery_offer_;

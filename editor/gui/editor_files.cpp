@@ -69,63 +69,16 @@ void EditorApp::save_to(const fs::path& path) {
   }
 }
 
-// Nothing of the pipeline runs here: the export worker makes the output (docs/ARCHITECTURE.md,
-// "The editor's threads") and take_export() plans and writes what it delivers.
+// Nothing of the pipeline runs here: the exporter's worker makes the output
+// (editor/app/exporter.h) and take_export() reports what it wrote or asks.
 void EditorApp::export_to(const fs::path& path, bool text_only) {
-  try {
-    std::vector<editor::ItemPreview> fronts;
-    std::vector<ProjectItem> items =
-        editor::buildable_items(doc_.project().items, previews_, nullptr, &fronts);
-    if (text_only) {
-      export_job_.request(editor::text_only_export_request(mesh_, items, std::move(fronts)));
-    } else if (items.empty()) {
-      write_planned_export(editor::base_mesh_plan(path));
-      return;
-    } else if (job_.busy() || patch_stale_ || requested_revision_ != doc_.revision()) {
-      // The worker is building what the view will show: export that when it arrives.
-      export_after_build_ = path;
-      message("exporting " + path.string() + " when the build in progress finishes");
-      return;
-    } else if (!have_result_) {
-      message("not exported: " + (build_error_.empty() ? std::string("the text did not build") : build_error_), true);
-      return;
-    } else {
-      export_job_.request(
-          editor::export_request(mesh_, std::make_shared<const PipelineResult>(built_)));
-    }
-    exporting_ = path;
-    message("exporting " + path.string() + "...");
-  } catch (const InputError& e) {
-    message(e.what(), true);
-  }
+  const editor::ExportEvent e = exporter_.request(path, text_only, mesh_, doc_.project().items,
+                                                  previews_, shown_, doc_.revision());
+  message(e.message, e.error);
 }
 
 void EditorApp::take_export() {
-  if (!exporting_) return;
-  auto out = interactive_ ? export_job_.take() : export_job_.wait();
-  if (!out) return;
-  const fs::path path = *exporting_;
-  exporting_.reset();
-  if (!out->ok) {
-    message("not exported: " + out->error, true);
-    return;
-  }
-  editor::ExportPlan plan = editor::export_plan(path, std::move(out->result));
-  if (!plan.valid_solid) {
-    // Nothing invalid is written without the user's word (the CLI's --allow-intersections).
-    pending_export_ = std::move(plan);
-    return;
-  }
-  write_planned_export(plan);
-}
-
-void EditorApp::write_planned_export(const editor::ExportPlan& plan) {
-  try {
-    editor::write_export(*mesh_, plan);
-    message("exported " + plan.path.string() + (plan.valid_solid ? "" : " (not a valid solid)"));
-  } catch (const InputError& e) {
-    message(e.what(), true);
-  }
+  if (auto e = exporter_.update(shown_, doc_.revision(), !interactive_)) message(e->message, e->error);
 }
 
 void EditorApp::write_scene_png(const fs::path& out, int width, int height) {

@@ -345,8 +345,8 @@ void EditorApp::draw_item_editor(size_t i) {
 // The exact check of the last build (the red faces in the view): valid, or why not and
 // the largest valid offset of the same sign, one click away.
 void EditorApp::draw_validity(size_t i) {
-  if (!have_result_) return;
-  const editor::ItemValidity v = editor::item_validity(built_.report, result_items_, i);
+  if (!shown_.have_result()) return;
+  const editor::ItemValidity v = editor::item_validity(shown_.result().report, shown_.result_items(), i);
   if (v.state == editor::ItemValidity::State::Unchecked) return;
   if (v.state == editor::ItemValidity::State::Valid) {
     ImGui::TextDisabled("valid solid (exact check)");
@@ -360,7 +360,7 @@ void EditorApp::draw_validity(size_t i) {
     ImGui::Text("Largest valid offset: %s", value);
     ImGui::SameLine();
     // While a build runs the value belongs to the inputs before the last edit.
-    ImGui::BeginDisabled(job_.busy() || patch_stale_);
+    ImGui::BeginDisabled(shown_.building());
     const std::string use = std::string("Use ") + value;
     if (ImGui::Button(use.c_str())) editor::use_largest_valid_offset(doc_, i, v);
     ImGui::EndDisabled();
@@ -384,10 +384,10 @@ void EditorApp::draw_status_bar() {
   for (const auto& p : previews_) curve_ms += p->curve_ms(), layout_ms += p->shape_ms + p->layout_ms;
   ImGui::Text("curve %.1f ms | layout %.1f ms", curve_ms, layout_ms);
   ImGui::SameLine();
-  if (job_.busy() || patch_stale_) {
+  if (shown_.building()) {
     ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "| building...");
-  } else if (have_result_) {
-    const StageTimes& t = built_.report.times;
+  } else if (shown_.have_result()) {
+    const StageTimes& t = shown_.result().report.times;
     ImGui::Text("| mapping %.1f  outlines %.1f  self-int. %.1f  collision %.1f  text %.1f  total %.1f ms",
                 t.outline_mapping_ms, t.curve_generation_ms, t.self_intersection_ms,
                 t.collision_ms, t.text_generation_ms, t.total_ms);
@@ -395,8 +395,8 @@ void EditorApp::draw_status_bar() {
   // The build's report holds the curve's and the layout's warnings too; before a build the
   // preview's are shown.
   std::vector<const std::string*> warnings;
-  if (have_result_) {
-    for (const auto& w : built_.report.warnings) warnings.push_back(&w);
+  if (shown_.have_result()) {
+    for (const auto& w : shown_.result().report.warnings) warnings.push_back(&w);
   } else {
     for (const auto& p : previews_) {
       if (p->curve) {
@@ -416,14 +416,14 @@ void EditorApp::draw_status_bar() {
       ImGui::EndTooltip();
     }
   }
-  if (have_result_ && !job_.busy() && !patch_stale_ && !built_.report.valid_solid) {
+  if (shown_.have_result() && !shown_.building() && !shown_.result().report.valid_solid) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(1, 0.3f, 0.25f, 1), "| not a valid solid (red faces)");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", built_.report.invalid_reason.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", shown_.result().report.invalid_reason.c_str());
   }
-  if (!build_error_.empty()) {
+  if (!shown_.error().empty()) {
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "| %s", build_error_.c_str());
+    ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "| %s", shown_.error().c_str());
   }
   if (!status_.empty()) {
     ImGui::SameLine();
@@ -532,7 +532,8 @@ void EditorApp::draw_modals() {
     }
     ImGui::EndPopup();
   }
-  if (pending_export_) {
+  const editor::ExportPlan* question = exporter_.question();
+  if (question) {
     ImGui::OpenPopup("Not a valid solid");
     // Anchored at its bottom edge, so the buttons stay in one place however long the reason.
     const ImGuiViewport* vp = ImGui::GetMainViewport();
@@ -543,18 +544,17 @@ void EditorApp::draw_modals() {
     // An auto-resized window has no width to wrap at, so the text sets one.
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 34);
     ImGui::TextWrapped("The result is not a valid solid: %s. Export anyway?",
-                       pending_export_ ? pending_export_->invalid_reason.c_str() : "");
+                       question ? question->invalid_reason.c_str() : "");
     ImGui::PopTextWrapPos();
     ImGui::TextDisabled("(red faces in the view; the text panel offers the largest valid offset)");
     if (ImGui::Button("Export anyway")) {
-      if (pending_export_) write_planned_export(*pending_export_);
-      pending_export_.reset();
+      const editor::ExportEvent e = exporter_.answer(true);
+      message(e.message, e.error);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || key_pressed(GLFW_KEY_ESCAPE)) {
-      if (pending_export_) message("export cancelled: " + pending_export_->path.string() + " not written");
-      pending_export_.reset();
+      if (question) message(exporter_.answer(false).message);
       ImGui::CloseCurrentPopup();
     }
     ImGui::EndPopup();

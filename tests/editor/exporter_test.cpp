@@ -1,0 +1,137 @@
+// The build on screen and File > Export on the thin plate: one build per document revision
+// from the previews, an export asked while that build runs waits for it and writes its
+// output, an invalid solid becomes a question that writes only on "Export anyway", and a
+// document without text exports the mesh as it is.
+#include "editor/app/exporter.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "core/mesh/load_mesh.h"
+#include "core/patch/apply_patch.h"
+#include "tests/editor/thin_plate.h"
+#include "tests/support/test_support.h"
+
+namespace geotext::editor {
+namespace {
+namespace fs = std::filesystem;
+
+struct Editor {
+  std::vector<ProjectItem> items;
+  uint64_t revision = 1;
+  LivePreview live;
+  ShownBuild shown;
+  Exporter exporter;
+  explicit Editor(std::vector<ProjectItem> it) : items(std::move(it)) {
+    live.update(test::thin_plate(), items);
+  }
+  ShownBuild::Change request() {
+    return shown.request(test::thin_plate_ptr(), revision, items, live.previews());
+  }
+  ExportEvent export_to(const fs::path& path, bool text_only = false) {
+    return exporter.request(path, text_only, test::thin_plate_ptr(), items, live.previews(),
+                            shown, revision);
+  }
+  // Frames until the exporter reports (as the editor polls it, without blocking).
+  std::optional<ExportEvent> frames() {
+    for (int k = 0; k < 6000; ++k) {
+      shown.take(false);
+      if (auto e = exporter.update(shown, revision, false)) return e;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return std::nullopt;
+  }
+};
+
+TEST(ShownBuild, BuildsOncePerRevisionFromThePreviews) {
+  Editor ed({test::plate_item(-0.5 * test::kPlateThickness)});
+  EXPECT_EQ(ed.request(), ShownBuild::Change::None);
+  EXPECT_TRUE(ed.shown.building());
+  EXPECT_FALSE(ed.shown.settled(ed.revision));
+  EXPECT_EQ(ed.shown.take(true), ShownBuild::Change::Result);
+  EXPECT_TRUE(ed.shown.settled(ed.revision));
+  EXPECT_FALSE(ed.shown.settled(ed.revision + 1));
+  ASSERT_TRUE(ed.shown.have_result());
+  EXPECT_TRUE(ed.shown.result().report.valid_solid);
+  EXPECT_EQ(ed.shown.result_items(), std::vector<size_t>{0});
+  EXPECT_EQ(ed.request(), ShownBuild::Change::None);  // the same revision: nothing asked
+  EXPECT_FALSE(ed.shown.building());
+
+  ed.items[0].size = 50.0;  // no longer lays out: nothing to build, the patch goes
+  ed.live.update(test::thin_plate(), ed.items);
+  ++ed.revision;
+  EXPECT_EQ(ed.request(), ShownBuild::Change::Cleared);
+  EXPECT_FALSE(ed.shown.have_result());
+  EXPECT_TRUE(ed.shown.settled(ed.revision));
+}
+
+TEST(Exporter, AnExportAskedWhileTheBuildRunsWritesThatBuild) {
+  fs::path dir = geotext::test::make_temp_dir("exporter");
+  Editor ed({test::plate_item(-0.5 * test::kPlateThickness)});
+  ed.request();
+  const ExportEvent asked = ed.export_to(dir / "out.ply");
+  EXPECT_FALSE(asked.error);
+  EXPECT_NE(asked.message.find("when the build in progress finishes"), std::string::npos)
+      << asked.message;
+  EXPECT_FALSE(fs::exists(dir / "out.ply"));
+  const auto done = ed.frames();
+  ASSERT_TRUE(done);
+  EXPECT_FALSE(done->error) << done->message;
+  EXPECT_EQ(done->message, "exported " + (dir / "out.ply").string());
+  const Mesh expected = apply_patch(test::thin_plate().mesh, ed.shown.result().patch);
+  EXPECT_EQ(load_mesh(dir / "out.ply").mesh.n_faces(), expected.n_faces());
+  EXPECT_FALSE(ed.exporter.busy());
+  fs::remove_all(dir);
+}
+
+TEST(Exporter, AnInvalidSolidIsAQuestionAndWritesOnlyOnTheUsersWord) {
+  fs::path dir = geotext::test::make_temp_dir("exporter");
+  Editor ed({test::plate_item(-3 * test::kPlateThickness)});  // through the plate
+  ed.request();
+  ed.shown.take(true);
+  ASSERT_TRUE(ed.shown.have_result());
+  ASSERT_FALSE(ed.shown.result().report.valid_solid);
+  EXPECT_EQ(ed.export_to(dir / "bad.glb").message, "exporting " + (dir / "bad.glb").string() + "...");
+  ASSERT_TRUE(ed.frames());
+  ASSERT_TRUE(ed.exporter.question());
+  EXPECT_NE(ed.exporter.question()->invalid_reason.find("not a valid solid"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "bad.glb"));
+  EXPECT_NE(ed.exporter.answer(false).message.find("not written"), std::string::npos);
+  EXPECT_FALSE(ed.exporter.question());
+  EXPECT_FALSE(fs::exists(dir / "bad.glb"));
+
+  ed.export_to(dir / "bad.glb");
+  ASSERT_TRUE(ed.frames());
+  ASSERT_TRUE(ed.exporter.question());
+  const ExportEvent anyway = ed.exporter.answer(true);
+  EXPECT_NE(anyway.message.find("(not a valid solid)"), std::string::npos) << anyway.message;
+  EXPECT_GT(fs::file_size(dir / "bad.glb"), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(Exporter, TextOnlyAndNoText) {
+  fs::path dir = geotext::test::make_temp_dir("exporter");
+  Editor ed({test::plate_item(0.0)});
+  ed.export_to(dir / "text.obj", true);
+  const auto done = ed.frames();
+  ASSERT_TRUE(done);
+  EXPECT_FALSE(done->error) << done->message;
+  const Mesh text = load_mesh(dir / "text.obj").mesh;
+  EXPECT_GT(text.n_faces(), 0u);
+  EXPECT_LT(text.n_faces(), test::thin_plate().mesh.n_faces());  // the letters alone
+
+  Editor empty({});
+  const ExportEvent base = empty.export_to(dir / "base.off");
+  EXPECT_FALSE(base.error) << base.message;
+  EXPECT_EQ(load_mesh(dir / "base.off").mesh.n_faces(), test::thin_plate().mesh.n_faces());
+  const ExportEvent none = empty.export_to(dir / "none.obj", true);
+  EXPECT_TRUE(none.error);
+  EXPECT_FALSE(fs::exists(dir / "none.obj"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace geotext::editor
