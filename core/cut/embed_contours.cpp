@@ -383,14 +383,15 @@ void Builder::cut_face(int f) {
 
 }  // namespace
 
-int overlay_vertex_of_base(CutOverlay& overlay, const Mesh& mesh, int v) {
-  auto [it, fresh] = overlay.vertex_of_base.emplace(v, static_cast<int>(overlay.vertices.size()));
+int vertex_of_base(std::unordered_map<int, int>& vertex_of_base, std::vector<CutVertex>& vertices,
+                   const Mesh& mesh, int v) {
+  auto [it, fresh] = vertex_of_base.emplace(v, static_cast<int>(vertices.size()));
   if (fresh) {
     CutVertex cv;
     cv.kind = CutVertexKind::Vertex;
     cv.base_vertex = v;
     cv.position = point(mesh, v);
-    overlay.vertices.push_back(cv);
+    vertices.push_back(cv);
   }
   return it->second;
 }

@@ -75,7 +75,13 @@ struct CutOverlay {
 CutOverlay embed_contours(const Mesh& mesh, const std::vector<const MappedContour*>& contours,
                           const CutOptions& opt = {});
 
+// The vertex for base vertex v in `vertices`, appending it (and recording it in
+// `vertex_of_base`) if needed.
+int vertex_of_base(std::unordered_map<int, int>& vertex_of_base, std::vector<CutVertex>& vertices,
+                   const Mesh& mesh, int v);
 // The overlay vertex for base vertex v, creating it if needed.
-int overlay_vertex_of_base(CutOverlay& overlay, const Mesh& mesh, int v);
+inline int overlay_vertex_of_base(CutOverlay& overlay, const Mesh& mesh, int v) {
+  return vertex_of_base(overlay.vertex_of_base, overlay.vertices, mesh, v);
+}
 
 }  // namespace geotext

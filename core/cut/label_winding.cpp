@@ -343,18 +343,8 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
 
   // Assemble the region: overlay triangles, then enclosed untouched faces.
   out.vertices = ov.vertices;
-  std::unordered_map<int, int> vertex_of_base = ov.vertex_of_base;
-  auto region_vertex = [&](int v) {
-    auto [it, fresh] = vertex_of_base.emplace(v, static_cast<int>(out.vertices.size()));
-    if (fresh) {
-      CutVertex cv;
-      cv.kind = CutVertexKind::Vertex;
-      cv.base_vertex = v;
-      cv.position = point(mesh, v);
-      out.vertices.push_back(cv);
-    }
-    return it->second;
-  };
+  std::unordered_map<int, int> region_of_base = ov.vertex_of_base;
+  auto region_vertex = [&](int v) { return vertex_of_base(region_of_base, out.vertices, mesh, v); };
   for (int i = 0; i < T; ++i) {
     out.triangles.push_back(ov.triangles[i].v);
     out.source_face.push_back(ov.triangles[i].base_face);
