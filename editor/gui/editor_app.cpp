@@ -86,7 +86,7 @@ void EditorApp::adopt(LoadedScene scene) {
   renderer_->set_mesh(mesh_->geometry);
   doc_.reset(std::move(scene.project), scene.project_file, scene.unsaved);
   live_.clear();
-  offset_range_.clear();
+  panel_.offset_range.clear();
   tool_.reset();
   editor::frame_box(camera_, mesh_->geometry.bbox);
   camera_.yaw = 0.5;
@@ -118,7 +118,7 @@ void EditorApp::adopt(LoadedScene scene) {
 void EditorApp::update_previews() {
   if (!mesh_) return;
   const auto& items = doc_.project().items;
-  offset_range_.resize(items.size(), 0.0);
+  panel_.offset_range.resize(items.size(), 0.0);
   // Dirty propagation: only the stages an edit touched re-run (live_preview.h).
   frame_record_.previews += live_.update(*mesh_, items);
 }

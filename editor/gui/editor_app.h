@@ -1,9 +1,11 @@
 // The interactive editor: owns the document, the view state and the GPU buffers, and calls
 // core for everything geometric: it runs the pipeline and draws what the pipeline returns
 // (docs/ARCHITECTURE.md, "The editor's threads").
-// editor_app.cpp: loading, per-frame update, overlay, keys (the mouse is the curve tool's,
-// editor/app/curve_tool.h); editor_panels.cpp: the ImGui windows; editor_files.cpp: open /
-// save / export / screenshots / recent files.
+// editor_app.cpp: loading, the frame loop, overlay, keys (the mouse is the curve tool's,
+// editor/app/curve_tool.h); editor_panels.cpp: menu, help and modal windows (the Text panel
+// and the status bar are functions over this state, text_panel.h); editor_files.cpp: open /
+// save / export / screenshots / recent files. The build on screen and exports are
+// editor/app's ShownBuild and Exporter.
 #pragma once
 
 #include <chrono>
@@ -27,14 +29,11 @@
 #include "editor/app/preview_overlay.h"
 #include "editor/gui/file_browser.h"
 #include "editor/gui/scene_renderer.h"
+#include "editor/gui/text_panel.h"
 
 struct GLFWwindow;
 
 namespace geotext::gui {
-
-struct ViewToggles {
-  bool curve = true, outlines = true, control_points = false, boxes = false;
-};
 
 // What a background load hands back to the UI thread.
 struct LoadedScene {
@@ -85,11 +84,6 @@ class EditorApp {
   // editor_panels.cpp
   void draw_ui();
   void draw_menu();
-  void draw_text_panel();
-  void draw_item_editor(size_t i);
-  void draw_validity(size_t i);
-  void draw_font_combo(ProjectItem& item, bool& changed, bool& activated, bool& deactivated);
-  void draw_status_bar();
   void draw_help();
   void draw_modals();
   enum class UnsavedChoice { None, Save, Discard, Cancel };
@@ -131,10 +125,7 @@ class EditorApp {
 
   std::unique_ptr<editor::Autosaver> autosave_;
   std::vector<std::filesystem::path> recent_;
-  std::vector<FontFamily> families_;
-  bool families_loaded_ = false;
-  std::string font_filter_;
-  std::vector<double> offset_range_;  // per item: the offset slider spans +-this
+  TextPanelState panel_;  // the Text panel's own state (text_panel.h)
 
   FileBrowser browser_;
   enum class BrowserPurpose { None, Open, SaveAs, Export, ExportTextOnly, Screenshot, FontFile };

@@ -1,4 +1,5 @@
-// The editor's ImGui windows: menu bar, text panel, status bar, help, modal prompts.
+// The editor's ImGui windows: menu bar, help, modal prompts (the text panel and the status bar
+// are editor/gui/text_panel.h).
 #include <epoxy/gl.h>
 
 #include <GLFW/glfw3.h>
@@ -20,16 +21,6 @@ namespace geotext::gui {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Tracks one widget's edit session so a drag or a typing session is one undo step.
-struct WidgetEdit {
-  bool changed = false, activated = false, deactivated = false;
-  void after_widget(bool c) {
-    changed |= c;
-    activated |= ImGui::IsItemActivated();
-    deactivated |= ImGui::IsItemDeactivated();
-  }
-};
 
 const char* kShortcuts[][2] = {
     {"Left click on the model", "append a curve point to the selected text item"},
@@ -60,8 +51,13 @@ const char* kShortcuts[][2] = {
 
 void EditorApp::draw_ui() {
   draw_menu();
-  draw_text_panel();
-  draw_status_bar();
+  if (draw_text_panel(panel_, {doc_, tool_, mesh_.get(), previews_, shown_, toggles_, render_})) {
+    browser_purpose_ = BrowserPurpose::FontFile;
+    browser_.open("Open font file", false,
+                  {{"Fonts", {".ttf", ".otf", ".ttc", ".otc"}}, {"All files", {}}},
+                  "/usr/share/fonts");
+  }
+  draw_status_bar({doc_, previews_, shown_, status_, status_error_});
   if (show_help_) draw_help();
   draw_modals();
   if (auto chosen = browser_.draw()) handle_browser_result(*chosen);
@@ -157,284 +153,6 @@ void EditorApp::draw_menu() {
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
-}
-
-void EditorApp::draw_text_panel() {
-  ImGuiViewport* vp = ImGui::GetMainViewport();
-  // Below the menu bar and above the status bar (WorkPos is not final on the first frame).
-  const float top = ImGui::GetFrameHeight() + 8;
-  ImGui::SetNextWindowPos(ImVec2(vp->Pos.x + 8, vp->Pos.y + top), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, vp->Size.y - top - ImGui::GetFrameHeight() * 2.5f),
-                           ImGuiCond_FirstUseEver);
-  if (!ImGui::Begin("Text")) {
-    ImGui::End();
-    return;
-  }
-  if (!mesh_) {
-    ImGui::TextWrapped("Open a mesh (File > Open, or drop a file on the window).");
-    ImGui::End();
-    return;
-  }
-  const auto& items = doc_.project().items;
-  if (ImGui::BeginListBox("##items", ImVec2(-1, ImGui::GetTextLineHeightWithSpacing() * 4))) {
-    for (size_t i = 0; i < items.size(); ++i) {
-      std::string label = std::to_string(i + 1) + ": " + items[i].text + "##item" + std::to_string(i);
-      if (ImGui::Selectable(label.c_str(), i == tool_.selected_item)) {
-        tool_.selected_item = i;
-        tool_.selected_point = -1;
-      }
-    }
-    ImGui::EndListBox();
-  }
-  if (ImGui::Button("Add item")) {
-    editor::add_item(doc_, editor::default_item(mesh_->geometry.bbox.diagonal()));
-    tool_.selected_item = doc_.project().items.size() - 1;
-    tool_.selected_point = -1;
-  }
-  ImGui::SameLine();
-  if (ImGui::Button("Remove item") && tool_.selected_item < items.size()) {
-    editor::remove_item(doc_, tool_.selected_item);
-    tool_.selected_item = tool_.selected_item > 0 ? tool_.selected_item - 1 : 0;
-    tool_.selected_point = -1;
-  }
-  if (tool_.selected_item < doc_.project().items.size()) {
-    ImGui::Separator();
-    draw_item_editor(tool_.selected_item);
-  }
-  ImGui::Separator();
-  ImGui::TextUnformatted("Show");
-  ImGui::Checkbox("Outlines", &toggles_.outlines);
-  ImGui::SameLine();
-  ImGui::Checkbox("Control points", &toggles_.control_points);
-  ImGui::Checkbox("OBB boxes", &toggles_.boxes);
-  ImGui::SameLine();
-  ImGui::Checkbox("Result", &render_.show_result);
-  ImGui::Checkbox("Wireframe", &render_.wireframe);
-  ImGui::SameLine();
-  ImGui::Checkbox("Flat", &render_.flat);
-  ImGui::SameLine();
-  ImGui::Checkbox("Curve", &toggles_.curve);
-  ImGui::End();
-}
-
-void EditorApp::draw_font_combo(ProjectItem& item, bool& changed, bool& activated,
-                                bool& deactivated) {
-  std::string shown = item.font.empty() ? "(default)" : item.font;
-  if (ImGui::BeginCombo("Font", shown.c_str())) {
-    if (!families_loaded_) {
-      families_ = list_font_families();
-      families_loaded_ = true;
-    }
-    ImGui::SetNextItemWidth(-1);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    ImGui::InputTextWithHint("##filter", "search", &font_filter_);
-    auto lower = [](std::string s) {
-      for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      return s;
-    };
-    std::string f = lower(font_filter_);
-    if (ImGui::Selectable("(default)", item.font.empty())) {
-      item.font.clear();
-      changed = activated = deactivated = true;
-    }
-    for (const FontFamily& fam : families_) {
-      if (!f.empty() && lower(fam.family).find(f) == std::string::npos) continue;
-      if (ImGui::Selectable(fam.family.c_str(), item.font == fam.family)) {
-        item.font = fam.family;
-        changed = activated = deactivated = true;
-      }
-    }
-    ImGui::EndCombo();
-  }
-  ImGui::SameLine();
-  if (ImGui::SmallButton("File...")) {
-    browser_purpose_ = BrowserPurpose::FontFile;
-    browser_.open("Open font file", false,
-                  {{"Fonts", {".ttf", ".otf", ".ttc", ".otc"}}, {"All files", {}}},
-                  "/usr/share/fonts");
-  }
-}
-
-void EditorApp::draw_item_editor(size_t i) {
-  ProjectItem item = doc_.project().items[i];
-  WidgetEdit e;
-  ImGui::PushItemWidth(-90);
-  e.after_widget(ImGui::InputText("Text", &item.text));
-  bool fc = false, fa = false, fd = false;
-  draw_font_combo(item, fc, fa, fd);
-  e.changed |= fc, e.activated |= fa, e.deactivated |= fd;
-  const double diag = mesh_->geometry.bbox.diagonal();
-  const double size_min = diag * 1e-3, size_max = diag;
-  e.after_widget(ImGui::DragScalar("Size", ImGuiDataType_Double, &item.size, float(diag * 1e-3),
-                                   &size_min, &size_max, "%.4g"));
-  e.after_widget(ImGui::Checkbox("Fit to curve", &item.fit));
-  const double sp_min = -0.5, sp_max = 2.0;
-  e.after_widget(ImGui::DragScalar("Spacing", ImGuiDataType_Double, &item.spacing, 0.005f,
-                                   &sp_min, &sp_max, "%.3f em"));
-  const double st_min = 0.0, st_max = diag * 10;
-  e.after_widget(ImGui::DragScalar("Start", ImGuiDataType_Double, &item.start, float(diag * 1e-3),
-                                   &st_min, &st_max, "%.4g"));
-  int align = static_cast<int>(item.align);
-  e.after_widget(ImGui::Combo("Align", &align, "start\0center\0end\0"));
-  item.align = static_cast<Align>(align);
-  int mapping = static_cast<int>(item.mapping);
-  e.after_widget(ImGui::Combo("Mapping", &mapping, "static\0dynamic\0"));
-  item.mapping = static_cast<Mapping>(mapping);
-  e.after_widget(ImGui::SliderInt("Samples", &item.samples, 1, 16));
-
-  // The offset slider spans -depth..+depth: 0 imprints, + embosses, - engraves.
-  if (i >= offset_range_.size()) offset_range_.resize(i + 1, 0.0);
-  double& range = offset_range_[i];
-  if (range <= 0) range = std::max(std::abs(item.offset), 0.15 * item.size);
-  const double omin = -range, omax = range;
-  // The value says what it does, so the middle of the slider reads "imprint", not just 0.
-  const char* offset_format = item.offset > 0   ? "emboss %.4g"
-                              : item.offset < 0 ? "engrave %.4g"
-                                                : "imprint %.4g";
-  e.after_widget(ImGui::SliderScalar("Offset", ImGuiDataType_Double, &item.offset, &omin, &omax,
-                                     offset_format));
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("+ embosses, - engraves, 0 imprints (cuts the outline only)");
-  const double rmin = diag * 1e-4, rmax = diag * 0.5;
-  ImGui::DragScalar("Depth range", ImGuiDataType_Double, &range, float(diag * 1e-4), &rmin, &rmax,
-                    "+-%.4g");
-  e.after_widget(ImGui::Checkbox("Text only", &item.text_only));
-  // Through kNormalModeChoices, never a cast: the combo lists the default first, while
-  // OffsetNormals keeps its order (Vertex, GlyphAverage, Smooth) for the project files.
-  int nm = editor::normal_mode_choice(item.normal_mode);
-  e.after_widget(ImGui::Combo(
-      "Normals", &nm,
-      +[](void*, int k, const char** out) {
-        *out = to_string(editor::kNormalModeChoices[static_cast<size_t>(k)]);
-        return true;
-      },
-      nullptr, static_cast<int>(editor::kNormalModeChoices.size())));
-  item.normal_mode = editor::kNormalModeChoices[static_cast<size_t>(nm)];
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip("offset direction: smooth = normals smoothed over 2 x the offset (falls "
-                      "back wider, then to average, where that intersects); vertex = the "
-                      "surface's own normals; average = one normal per glyph piece (the paper)");
-  ImGui::PopItemWidth();
-
-  if (e.activated) doc_.begin_gesture("edit text item");
-  if (e.changed) editor::set_item(doc_, i, item, "edit text item");
-  if (e.deactivated) doc_.end_gesture();
-
-  bool closed = doc_.project().items[i].closed;
-  if (ImGui::Checkbox("Closed curve", &closed)) editor::set_closed(doc_, i, closed);
-  ImGui::SameLine();
-  ImGui::Text("%zu points", doc_.project().items[i].curve.size());
-  if (ImGui::Button("Delete point")) tool_.delete_selected_point(doc_);
-  ImGui::SameLine();
-  if (ImGui::Button("Clear curve"))
-    doc_.edit("clear curve", [&](Project& p) { p.items[i].curve.clear(); });
-  const ItemFront* pv = i < previews_.size() ? previews_[i].get() : nullptr;
-  if (pv && !pv->error.empty()) {
-    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.35f, 1));
-    ImGui::TextWrapped("%s", pv->error.c_str());
-    ImGui::PopStyleColor();
-  }
-  if (pv && pv->text && !pv->text->missing.empty()) {
-    std::string m;
-    for (const auto& s : pv->text->missing) m += s + " ";
-    ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "missing glyphs: %s", m.c_str());
-  }
-  draw_validity(i);
-}
-
-// The exact check of the last build (the red faces in the view): valid, or why not and
-// the largest valid offset of the same sign, one click away.
-void EditorApp::draw_validity(size_t i) {
-  if (!shown_.have_result()) return;
-  const editor::ItemValidity v = editor::item_validity(shown_.result().report, shown_.result_items(), i);
-  if (v.state == editor::ItemValidity::State::Unchecked) return;
-  if (v.state == editor::ItemValidity::State::Valid) {
-    ImGui::TextDisabled("valid solid (exact check)");
-    return;
-  }
-  // The action first, the long sentence after it, so the button keeps its place.
-  ImGui::TextColored(ImVec4(1, 0.3f, 0.25f, 1), "Not a valid solid (red faces)");
-  if (v.max_valid_offset) {
-    char value[32];
-    std::snprintf(value, sizeof value, "%.4g", *v.max_valid_offset);
-    ImGui::Text("Largest valid offset: %s", value);
-    ImGui::SameLine();
-    // While a build runs the value belongs to the inputs before the last edit.
-    ImGui::BeginDisabled(shown_.building());
-    const std::string use = std::string("Use ") + value;
-    if (ImGui::Button(use.c_str())) editor::use_largest_valid_offset(doc_, i, v);
-    ImGui::EndDisabled();
-    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-      ImGui::SetTooltip("sets the offset to %.6g (one undo step)", *v.max_valid_offset);
-  }
-  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.6f, 0.5f, 1));
-  ImGui::TextWrapped("%s", v.reason.c_str());
-  ImGui::PopStyleColor();
-}
-
-void EditorApp::draw_status_bar() {
-  ImGuiViewport* vp = ImGui::GetMainViewport();
-  const float h = ImGui::GetFrameHeight() * 1.6f;
-  ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y + vp->WorkSize.y - h));
-  ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x, h));
-  ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                           ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
-  ImGui::Begin("##status", nullptr, flags);
-  double curve_ms = 0, layout_ms = 0;
-  for (const auto& p : previews_) curve_ms += p->curve_ms(), layout_ms += p->shape_ms + p->layout_ms;
-  ImGui::Text("curve %.1f ms | layout %.1f ms", curve_ms, layout_ms);
-  ImGui::SameLine();
-  if (shown_.building()) {
-    ImGui::TextColored(ImVec4(0.6f, 0.8f, 1, 1), "| building...");
-  } else if (shown_.have_result()) {
-    const StageTimes& t = shown_.result().report.times;
-    ImGui::Text("| mapping %.1f  outlines %.1f  self-int. %.1f  collision %.1f  text %.1f  total %.1f ms",
-                t.outline_mapping_ms, t.curve_generation_ms, t.self_intersection_ms,
-                t.collision_ms, t.text_generation_ms, t.total_ms);
-  }
-  // The build's report holds the curve's and the layout's warnings too; before a build the
-  // preview's are shown.
-  std::vector<const std::string*> warnings;
-  if (shown_.have_result()) {
-    for (const auto& w : shown_.result().report.warnings) warnings.push_back(&w);
-  } else {
-    for (const auto& p : previews_) {
-      if (p->curve) {
-        for (const auto& w : p->curve->snapped.warnings) warnings.push_back(&w);
-        for (const auto& w : p->curve->curve.warnings) warnings.push_back(&w);
-      }
-      if (p->text)
-        for (const auto& w : p->text->warnings) warnings.push_back(&w);
-    }
-  }
-  if (!warnings.empty()) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.75f, 0.3f, 1), "| %zu warnings", warnings.size());
-    if (ImGui::IsItemHovered()) {
-      ImGui::BeginTooltip();
-      for (const std::string* w : warnings) ImGui::TextUnformatted(w->c_str());
-      ImGui::EndTooltip();
-    }
-  }
-  if (shown_.have_result() && !shown_.building() && !shown_.result().report.valid_solid) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.3f, 0.25f, 1), "| not a valid solid (red faces)");
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", shown_.result().report.invalid_reason.c_str());
-  }
-  if (!shown_.error().empty()) {
-    ImGui::SameLine();
-    ImGui::TextColored(ImVec4(1, 0.4f, 0.35f, 1), "| %s", shown_.error().c_str());
-  }
-  if (!status_.empty()) {
-    ImGui::SameLine();
-    ImGui::TextColored(status_error_ ? ImVec4(1, 0.4f, 0.35f, 1) : ImVec4(0.7f, 0.7f, 0.7f, 1),
-                       "| %s", status_.c_str());
-  }
-  if (doc_.dirty()) {
-    ImGui::SameLine();
-    ImGui::TextUnformatted("| unsaved");
-  }
-  ImGui::End();
 }
 
 void EditorApp::draw_help() {
