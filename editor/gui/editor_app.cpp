@@ -18,65 +18,25 @@ namespace geotext::gui {
 namespace fs = std::filesystem;
 using editor::EditorDocument;
 
-namespace {
-
-
-bool is_project_file(const fs::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  return ext == ".json";
-}
-
-LoadedScene load_scene(const fs::path& path) {
-  LoadedScene s;
-  if (is_project_file(path)) {
-    s.project = load_project(path);
-    s.project_file = fs::absolute(path);
-    s.mesh = load_pipeline_mesh(s.project.mesh);
-  } else {
-    s.mesh = load_pipeline_mesh(path);
-    s.project.mesh = fs::absolute(path);
-    s.project.items.push_back(editor::default_item(s.mesh->geometry.bbox.diagonal()));
-  }
-  return s;
-}
-
-}  // namespace
-
 EditorApp::EditorApp(GLFWwindow* window, bool interactive)
-    : window_(window), interactive_(interactive) {
+    : window_(window),
+      interactive_(interactive),
+      recent_(editor::default_recovery_path().parent_path() / "recent.txt") {
   renderer_ = std::make_unique<SceneRenderer>();
   if (interactive_) {
     autosave_ = std::make_unique<editor::Autosaver>(editor::default_recovery_path(), 3.0);
-    load_recent();
+    recent_.load();
     frame_log_ = editor::FrameLog::from_env();
   }
 }
 
 EditorApp::~EditorApp() = default;
 
-void EditorApp::open_async(const fs::path& path) {
-  if (loading_.valid()) return;
-  loading_path_ = path.string();
-  loading_since_ = std::chrono::steady_clock::now();
-  loading_ = std::async(std::launch::async, [path] {
-    try {
-      return load_scene(path);
-    } catch (const InputError& e) {
-      LoadedScene s;
-      s.error = e.what();
-      return s;
-    } catch (const std::exception& e) {
-      LoadedScene s;
-      s.error = std::string("internal error: ") + e.what();
-      return s;
-    }
-  });
-}
+void EditorApp::open_async(const fs::path& path) { loader_.start(path); }
 
-void EditorApp::open_now(const fs::path& path) { adopt(load_scene(path)); }
+void EditorApp::open_now(const fs::path& path) { adopt(editor::load_scene(path)); }
 
-void EditorApp::adopt(LoadedScene scene) {
+void EditorApp::adopt(editor::LoadedScene scene) {
   if (!scene.error.empty()) {
     message(scene.error, true);
     return;
@@ -106,7 +66,7 @@ void EditorApp::adopt(LoadedScene scene) {
   }
   if (!interactive_) toggles_.outlines = false;  // --screenshot shows the result
   if (interactive_) {
-    push_recent(scene.project_file ? *scene.project_file : fs::path(mesh_->file));
+    recent_.push(scene.project_file ? *scene.project_file : fs::path(mesh_->file));
     const auto& lr = mesh_->load;
     message("opened " + fs::path(mesh_->file).filename().string() + ": " +
             std::to_string(mesh_->mesh.n_faces()) + " faces, " +
@@ -277,9 +237,7 @@ void EditorApp::frame() {
     glfwSetWindowShouldClose(window_, GLFW_FALSE);
     request_quit();
   }
-  if (loading_.valid() &&
-      loading_.wait_for(std::chrono::seconds(0)) == std::future_status::ready)
-    adopt(loading_.get());
+  if (auto scene = loader_.take()) adopt(std::move(*scene));
   timer.lap(frame_record_.update);
 
   ImGui_ImplOpenGL3_NewFrame();
@@ -327,7 +285,7 @@ void EditorApp::frame() {
   if (frame_log_) {
     timer.lap(frame_record_.update);
     frame_record_.dragging = tool_.dragging_point();
-    frame_record_.loading = loading_.valid();
+    frame_record_.loading = loader_.loading();
     frame_record_.overlay_vertices =
         overlay_.lines.size() + overlay_.small_points.size() + overlay_.large_points.size();
     frame_log_->write(frame_record_);

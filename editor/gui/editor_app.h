@@ -27,6 +27,7 @@
 #include "editor/app/frame_log.h"
 #include "editor/app/live_preview.h"
 #include "editor/app/preview_overlay.h"
+#include "editor/app/scene_files.h"
 #include "editor/gui/file_browser.h"
 #include "editor/gui/scene_renderer.h"
 #include "editor/gui/text_panel.h"
@@ -34,15 +35,6 @@
 struct GLFWwindow;
 
 namespace geotext::gui {
-
-// What a background load hands back to the UI thread.
-struct LoadedScene {
-  std::shared_ptr<const PipelineMesh> mesh;
-  Project project;
-  std::optional<std::filesystem::path> project_file;
-  bool unsaved = false;  // a recovered session
-  std::string error;
-};
 
 class EditorApp {
  public:
@@ -56,7 +48,7 @@ class EditorApp {
   // What the File menu, recent files and drops call: with unsaved changes it asks first
   // (opening replaces the document, and the next autosave would replace its recovery).
   void request_open(const std::filesystem::path& path);
-  void adopt(LoadedScene scene);                     // install a loaded scene
+  void adopt(editor::LoadedScene scene);             // install a loaded scene
 
   void frame();              // one interactive frame: update, UI, input, draw, swap
   bool wants_quit() const { return quit_now_; }
@@ -96,8 +88,6 @@ class EditorApp {
   void take_export();  // reports what the exporter wrote, or its question
   void screenshot_ui();
   void handle_browser_result(const std::filesystem::path& p);
-  void push_recent(const std::filesystem::path& p);
-  void load_recent();
   void message(const std::string& text, bool error = false);
 
   GLFWwindow* window_;
@@ -105,9 +95,7 @@ class EditorApp {
   std::unique_ptr<SceneRenderer> renderer_;
   editor::EditorDocument doc_;
   std::shared_ptr<const PipelineMesh> mesh_;
-  std::future<LoadedScene> loading_;
-  std::string loading_path_;
-  std::chrono::steady_clock::time_point loading_since_;
+  editor::SceneLoader loader_;  // File > Open off the UI thread
 
   editor::Camera camera_;
   RenderSettings render_;
@@ -124,7 +112,7 @@ class EditorApp {
   editor::Exporter exporter_;  // File > Export, on its own worker
 
   std::unique_ptr<editor::Autosaver> autosave_;
-  std::vector<std::filesystem::path> recent_;
+  editor::RecentFiles recent_;
   TextPanelState panel_;  // the Text panel's own state (text_panel.h)
 
   FileBrowser browser_;

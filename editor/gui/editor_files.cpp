@@ -15,39 +15,11 @@
 namespace geotext::gui {
 namespace fs = std::filesystem;
 
-namespace {
-fs::path recent_file() { return editor::default_recovery_path().parent_path() / "recent.txt"; }
-}  // namespace
 
 void EditorApp::message(const std::string& text, bool error) {
   status_ = text;
   status_error_ = error;
   if (!interactive_ && error) throw InputError(text);
-}
-
-void EditorApp::load_recent() {
-  recent_.clear();
-  std::ifstream in(recent_file());
-  std::string line;
-  while (std::getline(in, line))
-    if (!line.empty()) recent_.emplace_back(line);
-}
-
-void EditorApp::push_recent(const fs::path& p) {
-  if (p.empty()) return;
-  fs::path a = fs::absolute(p);
-  std::erase(recent_, a);
-  recent_.insert(recent_.begin(), a);
-  if (recent_.size() > 10) recent_.resize(10);
-  std::string text;
-  for (const auto& r : recent_) text += r.string() + "\n";
-  try {
-    std::error_code ec;
-    fs::create_directories(recent_file().parent_path(), ec);
-    save_file_atomic(recent_file(), text);
-  } catch (const InputError&) {
-    // The recent list is a convenience; failing to store it must not disturb the user.
-  }
 }
 
 void EditorApp::request_open(const fs::path& path) {
@@ -62,7 +34,7 @@ void EditorApp::save_to(const fs::path& path) {
   try {
     save_project(path, doc_.project());
     doc_.mark_saved(fs::absolute(path));
-    push_recent(path);
+    recent_.push(path);
     message("saved " + path.string());
   } catch (const InputError& e) {
     message(e.what(), true);

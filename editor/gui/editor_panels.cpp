@@ -74,8 +74,8 @@ void EditorApp::draw_menu() {
                      {"All files", {}}},
                     doc_.project().mesh);
     }
-    if (ImGui::BeginMenu("Open recent", !recent_.empty())) {
-      for (const auto& r : recent_)
+    if (ImGui::BeginMenu("Open recent", !recent_.list().empty())) {
+      for (const auto& r : recent_.list())
         if (ImGui::MenuItem(r.string().c_str())) request_open(r);
       ImGui::EndMenu();
     }
@@ -193,11 +193,11 @@ void EditorApp::open_save_as() {
 }
 
 void EditorApp::draw_modals() {
-  if (loading_.valid()) {
+  if (loader_.loading()) {
     ImGui::OpenPopup("Loading");
     if (ImGui::BeginPopupModal("Loading", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-      double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - loading_since_).count();
-      ImGui::Text("Loading %s", loading_path_.c_str());
+      double t = loader_.seconds();
+      ImGui::Text("Loading %s", loader_.path().c_str());
       // The loader reports no fraction, so the bar sweeps while it works.
       ImGui::ProgressBar(static_cast<float>(std::fmod(t * 0.5, 1.0)), ImVec2(360, 0), "");
       ImGui::Text("%.1f s", t);
@@ -288,7 +288,7 @@ void EditorApp::draw_modals() {
                 recovery_offer_->project.items.size(), points,
                 recovery_offer_->project.mesh.filename().string().c_str());
     if (ImGui::Button("Recover")) {
-      LoadedScene s;
+      editor::LoadedScene s;
       try {
         s.mesh = load_pipeline_mesh(recovery_offer_->project.mesh);
         s.project = recovery_offer_->project;
