@@ -72,21 +72,19 @@ int run_layout(Args& args) {
   const auto pm = load_pipeline_mesh(mesh_path);
   const MeshGeometry& geom = pm->geometry;
 
-  SnapOptions snap_opt;
-  snap_opt.point_name = [](size_t i) { return "--curve point " + std::to_string(i + 1); };
-  const ItemCurve ic = make_item_curve(*pm, item, snap_opt);
-  const SnapCurveResult& snapped = ic.snapped;
-
-  auto t0 = Clock::now();
+  FrontOptions front_opt;
+  front_opt.snap.point_name = [](size_t i) { return "--curve point " + std::to_string(i + 1); };
+  front_opt.shape.allow_missing = true;  // missing glyphs are listed, not fatal
   FontCache fonts;
+  const auto front = update_item_front(*pm, item, fonts, front_opt);
+  if (front->failure) std::rethrow_exception(front->failure);
+  GEOTEXT_ASSERT(front->complete(), "the layout verb's front half ran every stage");
   const Font font = fonts.get(font_spec);
-  ShapeOptions shape_opt;
-  shape_opt.allow_missing = true;  // missing glyphs are listed, not fatal
-  const GlyphRun run = shape_item(fonts, item, shape_opt);
-  const double shape_ms = ms_since(t0);
-
-  LayoutTimings tm;
-  const MappedText mt = layout_item(*pm, item, ic.curve, run, &tm);
+  const ItemCurve& ic = *front->curve;
+  const SnapCurveResult& snapped = ic.snapped;
+  const double shape_ms = front->shape_ms;
+  const LayoutTimings& tm = front->layout_timings;
+  const MappedText& mt = *front->text;
   const PlacementCurve& curve = ic.curve;
   std::vector<std::string> warnings = ic.warnings();
   warnings.insert(warnings.end(), mt.warnings.begin(), mt.warnings.end());
