@@ -130,6 +130,49 @@ int count_surface_crossings(const MeshGeometry& geom, const std::vector<MappedCo
   return count;
 }
 
+namespace {
+
+template <class V>
+int turnbacks(const std::vector<V>& p, double cos_limit, double min_chord) {
+  const int n = static_cast<int>(p.size());
+  if (n < 3) return 0;
+  std::vector<char> sharp(n, 0);
+  for (int i = 0; i < n; ++i) {
+    int j = 1, k = 1;
+    while (j < n && glm::length(p[i] - p[(i - j + n) % n]) < min_chord) ++j;
+    while (k < n && glm::length(p[(i + k) % n] - p[i]) < min_chord) ++k;
+    if (j >= n || k >= n) continue;
+    const V a = p[i] - p[(i - j + n) % n], b = p[(i + k) % n] - p[i];
+    sharp[i] = glm::dot(a, b) < cos_limit * glm::length(a) * glm::length(b);
+  }
+  // One place per run of sharp points around the closed polyline.
+  int count = 0;
+  for (int i = 0; i < n; ++i)
+    if (sharp[i] && !sharp[(i - 1 + n) % n]) ++count;
+  if (count == 0 && sharp[0]) count = 1;  // every point sharp
+  return count;
+}
+
+}  // namespace
+
+int count_turnbacks(const std::vector<std::vector<Vec2>>& polylines, double cos_limit, double min_chord) {
+  int count = 0;
+  for (const auto& p : polylines) count += turnbacks(p, cos_limit, min_chord);
+  return count;
+}
+
+int count_surface_turnbacks(const MeshGeometry& geom, const std::vector<MappedContour>& contours,
+                            double cos_limit, double min_chord) {
+  int count = 0;
+  std::vector<Vec3> p;
+  for (const MappedContour& c : contours) {
+    p.clear();
+    for (const SurfacePoint& s : c.path.points) p.push_back(position(geom, s));
+    count += turnbacks(p, cos_limit, min_chord);
+  }
+  return count;
+}
+
 bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps) {
   if (a.size() < 3 || b.size() < 3) return false;
   auto separated_on_edges_of = [&](const std::vector<Vec2>& p) {

@@ -31,6 +31,15 @@ int count_crossings(const std::vector<std::vector<Vec2>>& polylines);
 // relief whose bumps are sharper than the glyph is large.
 int count_surface_crossings(const MeshGeometry& geom, const std::vector<MappedContour>& contours);
 
+// Number of places where closed polylines turn back on themselves: runs of points whose
+// incoming and outgoing directions (to the nearest points at least `min_chord` away) have a
+// cosine below `cos_limit`. A glyph's sharp corners count in the font too; a place that
+// turns back on the surface where the font does not is the tip of a spike the mapping made
+// (an outline run out and back along itself), whose walls stand back to back.
+int count_turnbacks(const std::vector<std::vector<Vec2>>& polylines, double cos_limit, double min_chord);
+int count_surface_turnbacks(const MeshGeometry& geom, const std::vector<MappedContour>& contours,
+                            double cos_limit, double min_chord);
+
 // True when convex polygons a and b (CCW or CW) overlap by more than eps along every
 // separating axis candidate (the edge normals of both): touching is not overlapping.
 bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps);

@@ -21,6 +21,13 @@
 namespace geotext {
 namespace {
 
+// An outline that turns back by more than ~162 degrees on the surface (cosine below
+// kSurfaceTurnback) where the font turns by less than ~143 (kFontTurnback) is a spike of
+// the mapping; directions are taken over chords of at least kTurnbackChord x the size.
+constexpr double kSurfaceTurnback = -0.95;
+constexpr double kFontTurnback = -0.8;
+constexpr double kTurnbackChord = 0.005;
+
 struct GlyphState {
   GlyphSkeleton sk;
   double line_x = 0.0;   // pen x along the line, em units, spacing included
@@ -29,6 +36,7 @@ struct GlyphState {
   double trim_lo = -std::numeric_limits<double>::infinity();  // box x limits, em, from the origin
   double trim_hi = std::numeric_limits<double>::infinity();
   int em_crossings = 0;  // crossings of the flat outline itself (overlapping contours)
+  int em_turnbacks = 0;  // places where the flat outline turns back (sharp corners)
   GlyphMapping map;
   GlyphBox box;
   // Outlines built by the surface fold test at arc length outlines_s (NaN: none), reused
@@ -197,7 +205,9 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     g.outlines = MappedGlyph{};
     build_outlines(geom, g, opt, k, g.outlines);
     g.outlines_s = g.s;
-    return count_surface_crossings(geom, g.outlines.contours) > 0;
+    return count_surface_crossings(geom, g.outlines.contours) > 0 ||
+           count_surface_turnbacks(geom, g.outlines.contours, kSurfaceTurnback, kTurnbackChord * scale) >
+               g.em_turnbacks;
   };
   auto folded = [&](GlyphState& g, int k) {
     return (opt.mapping == Mapping::Dynamic && folds(g)) || surface_folds(g, k);
@@ -221,7 +231,9 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     if (!g.sk.empty()) {
       std::vector<Vec2> em_scaled(g.sk.em.size());
       for (size_t i = 0; i < em_scaled.size(); ++i) em_scaled[i] = g.sk.em[i] * scale;
-      g.em_crossings = count_crossings(chart_outline(g.sk, em_scaled, opt.samples));
+      const auto em_outline = chart_outline(g.sk, em_scaled, opt.samples);
+      g.em_crossings = count_crossings(em_outline);
+      g.em_turnbacks = count_turnbacks(em_outline, kFontTurnback, kTurnbackChord * scale);
     }
     auto t0 = Clock::now();
     map_at(g, g.base_s + carry);

@@ -29,8 +29,9 @@ struct LayoutOptions {
   double spacing = 0.0;              // extra advance between consecutive glyphs, em units
   int samples = 4;                   // de Casteljau samples per quadratic / cubic outline segment
   // Shift a glyph along the curve where it folds: for the dynamic mapping the paper's test in
-  // the curve's development (§4.1); for both, outlines that cross on the surface although
-  // they do not in the font (the relief folds the mapping; count_surface_crossings).
+  // the curve's development (§4.1); for both, outlines that cross on the surface or turn
+  // back on themselves although they do not in the font (the relief folds the mapping;
+  // count_surface_crossings, count_surface_turnbacks).
   bool avoid_self_intersection = true;
   bool avoid_collisions = true;         // paper §4.2
   PathOptions path;                  // for every shortest path / glerp of the outlines

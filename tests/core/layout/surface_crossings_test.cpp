@@ -1,5 +1,5 @@
-// count_surface_crossings (core/layout/glyph_overlap.h) on contours with a known number of
-// crossings, and the layout's shift of a glyph whose static mapping folds over a spike
+// count_surface_crossings and count_surface_turnbacks (core/layout/glyph_overlap.h) on
+// contours with a known number of crossings and spikes, and the layout's shift of a glyph whose static mapping folds over a spike
 // (straightest geodesics passing either side of a cone point meet behind it, so the region
 // behind is covered twice and the glyph's outline crosses itself on the surface).
 #include <gtest/gtest.h>
@@ -52,6 +52,23 @@ TEST_F(SurfaceCrossings, NestedSquaresDoNot) {
   EXPECT_EQ(count_surface_crossings(g, {polygon(g, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}}),
                                         polygon(g, {{-0.5, 0.5, 0}, {0.5, 0.5, 0}, {0.5, -0.5, 0}, {-0.5, -0.5, 0}})}),
             0);
+}
+
+// A needle-thin spike out of a square's side (out to x = 1.6 and back 0.01 beside itself)
+// turns back once; the square's right-angle corners and a gentle bend do not.
+TEST_F(SurfaceCrossings, ASpikeTurnsBackOnceAndCornersDoNot) {
+  const MappedContour square = polygon(g, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}});
+  EXPECT_EQ(count_surface_turnbacks(g, {square}, -0.95, 0.01), 0);
+  const MappedContour spiked = polygon(
+      g, {{-1, -1, 0}, {1, -1, 0}, {1, -0.005, 0}, {1.6, 0.0, 0}, {1, 0.005, 0}, {1, 1, 0}, {-1, 1, 0}});
+  EXPECT_EQ(count_surface_turnbacks(g, {spiked}, -0.95, 0.01), 1);
+  EXPECT_EQ(count_surface_crossings(g, {spiked}), 0);  // a spike crosses nothing
+  // The planar count: a sharp 'V' tip (about 10 degrees) turns back, a square does not.
+  const std::vector<std::vector<Vec2>> v = {{{0, 0}, {-0.1, 1}, {0.1, 1}}};
+  EXPECT_EQ(count_turnbacks(v, -0.95, 0.01), 1);
+  EXPECT_EQ(count_turnbacks({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}}, -0.95, 0.01), 0);
+  // Chords shorter than min_chord are looked past: a tiny zigzag on a straight side is no tip.
+  EXPECT_EQ(count_turnbacks({{{0, 0}, {0.5, 0}, {0.501, 0.0005}, {0.5005, 0}, {1, 0}, {1, 1}, {0, 1}}}, -0.95, 0.01), 0);
 }
 
 // A plane with one vertex raised into a spike inside the 'H' of a static layout.
