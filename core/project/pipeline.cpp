@@ -197,6 +197,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
     fo.before_stage = [&](PipelineStage s) { checkpoint(options, s, index); };
     front = update_item_front(pm, item, fonts, fo);
     if (front->failure) std::rethrow_exception(front->failure);
+    GEOTEXT_ASSERT(front->complete(), "an item's front half without an error ran every stage");
   } else if (!front->text->missing.empty()) {
     shape_item(fonts, item);  // a preview's run may lack glyphs; the build refuses them
   }
