@@ -18,6 +18,16 @@ ExportEvent Exporter::request(const std::filesystem::path& path, bool text_only,
                               const std::vector<ProjectItem>& items,
                               const std::vector<ItemPreview>& previews, const ShownBuild& shown,
                               uint64_t revision) {
+  // One export at a time: a second one would cancel the first, whose file then never comes.
+  const auto* running = after_build_ ? &*after_build_ : exporting_ ? &*exporting_ : nullptr;
+  if (running)
+    return {"not exported: " + path.string() + ": the export to " + running->string() +
+                " is still running; export again when it is written",
+            true};
+  if (question_)
+    return {"not exported: " + path.string() + ": answer the question about " +
+                question_->path.string() + " first",
+            true};
   mesh_ = mesh;
   try {
     std::vector<ItemPreview> fronts;

@@ -29,6 +29,7 @@ struct ExportEvent {
 class Exporter {
  public:
   // Exports the document (`items`, `previews`, at `revision`, shown by `shown`) to `path`.
+  // Refused (an error line) while another export is running or waits for its question.
   ExportEvent request(const std::filesystem::path& path, bool text_only,
                       std::shared_ptr<const PipelineMesh> mesh,
                       const std::vector<ProjectItem>& items,

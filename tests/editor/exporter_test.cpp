@@ -77,6 +77,9 @@ TEST(Exporter, AnExportAskedWhileTheBuildRunsWritesThatBuild) {
   EXPECT_NE(asked.message.find("when the build in progress finishes"), std::string::npos)
       << asked.message;
   EXPECT_FALSE(fs::exists(dir / "out.ply"));
+  const ExportEvent second = ed.export_to(dir / "second.ply");  // one export at a time
+  EXPECT_TRUE(second.error);
+  EXPECT_NE(second.message.find("still running"), std::string::npos) << second.message;
   const auto done = ed.frames();
   ASSERT_TRUE(done);
   EXPECT_FALSE(done->error) << done->message;
@@ -106,6 +109,7 @@ TEST(Exporter, AnInvalidSolidIsAQuestionAndWritesOnlyOnTheUsersWord) {
   ed.export_to(dir / "bad.glb");
   ASSERT_TRUE(ed.frames());
   ASSERT_TRUE(ed.exporter.question());
+  EXPECT_TRUE(ed.export_to(dir / "other.glb").error);  // the question first
   const ExportEvent anyway = ed.exporter.answer(true);
   EXPECT_NE(anyway.message.find("(not a valid solid)"), std::string::npos) << anyway.message;
   EXPECT_GT(fs::file_size(dir / "bad.glb"), 0u);
