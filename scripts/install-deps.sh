@@ -10,6 +10,7 @@ $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config git ccache \
   libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
   libfreetype-dev libharfbuzz-dev libfontconfig-dev libcgal-dev libgmp-dev libmpfr-dev \
+  lib3mf-dev \
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   fonts-liberation2 fonts-dejavu-core fonts-urw-base35 fontconfig \

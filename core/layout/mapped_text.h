@@ -59,4 +59,11 @@ struct MappedText {
   }
 };
 
+// "'e' (glyph 1)" in messages; "glyph 1" without the text or out of range.
+inline std::string glyph_label(const MappedText* text, int glyph) {
+  if (text && glyph >= 0 && glyph < static_cast<int>(text->glyphs.size()))
+    return "'" + text->glyphs[glyph].text + "' (glyph " + std::to_string(glyph) + ")";
+  return "glyph " + std::to_string(glyph);
+}
+
 }  // namespace geotext

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -362,6 +363,7 @@ struct Tried {
   Built built;
   std::vector<PatchIntersection> pairs;
   std::string field;  // the field's name, or "per piece (...)" for a composition
+  PieceDirections dirs;  // what it was built along (pointers into build_best's `store`)
 };
 
 // Intersecting pairs touching each piece of T_F (a pair between two pieces counts for both).
@@ -381,24 +383,26 @@ std::map<int, int> pairs_by_piece(const Tried& t) {
 // intersection touches it (the pieces' offset copies and walls are separate, so fields can
 // be mixed), and the composition is checked like the others. Of everything built, the first
 // free of intersections wins, failing that the one with the fewest intersecting pairs.
-// Without the check, the first field.
+// Without the check, the first field. The directions built are kept in `store` (a deque:
+// its elements stay put), which the result's `dirs` point into.
 Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
-                 const std::vector<Field>& fields, double d, const BuildOptions& opt) {
+                 const std::vector<Field>& fields, double d, const BuildOptions& opt,
+                 std::deque<Directions>& store) {
   std::optional<Tried> best;
   auto better = [](const Tried& a, const Tried& b) {  // a better than b
     if (a.pairs.empty() != b.pairs.empty()) return a.pairs.empty();
     if (a.pairs.empty()) return a.built.folded_faces == 0 && b.built.folded_faces > 0;
     return a.pairs.size() < b.pairs.size();
   };
-  std::vector<Directions> dirs;
-  dirs.reserve(fields.size());
+  const size_t first = store.size();
   std::vector<std::map<int, int>> dirty;  // per field: pairs per piece
   for (const Field& f : fields) {
     throw_if_cancelled(opt.cancel);
     Tried t;
     t.field = f.name;
-    dirs.push_back(make_directions(mesh, geom, p, f, d));
-    t.built = make_patch(mesh, p, every_piece(p, dirs.back()), d, opt.text_only);
+    store.push_back(make_directions(mesh, geom, p, f, d));
+    t.dirs = every_piece(p, store.back());
+    t.built = make_patch(mesh, p, t.dirs, d, opt.text_only);
     if (!opt.check_self_intersections) return t;
     t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
     if (t.pairs.empty() && t.built.folded_faces == 0) return t;
@@ -423,7 +427,7 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
       if (n < fewest) fewest = n, pick = f;
       if (n == 0) break;
     }
-    mixed[piece] = &dirs[pick];
+    mixed[piece] = &store[first + pick];
     used.insert(static_cast<int>(pick));
   }
   if (used.size() < 2) return std::move(*best);  // the same as one of the fields
@@ -432,6 +436,7 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
   for (int f : used) t.field += std::string(f == *used.begin() ? "" : ", ") + fields[f].name;
   t.field += ")";
   t.built = make_patch(mesh, p, mixed, d, opt.text_only);
+  t.dirs = std::move(mixed);
   t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
   if (better(t, *best)) best = std::move(t);
   return std::move(*best);
@@ -440,13 +445,13 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
 }  // namespace
 
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedText& text,
-                     const BuildOptions& opt, BuildReport* report) {
-  return build_text(mesh, geom, text.all_contours(), opt, report, &text);
+                     const BuildOptions& opt, BuildReport* report, TextPatch* text_part) {
+  return build_text(mesh, geom, text.all_contours(), opt, report, &text, text_part);
 }
 
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                      const std::vector<const MappedContour*>& contours, const BuildOptions& opt,
-                     BuildReport* report, const MappedText* text) {
+                     BuildReport* report, const MappedText* text, TextPatch* text_part) {
   BuildReport local_report;
   BuildReport& rep = report ? *report : local_report;
   rep = BuildReport{};
@@ -505,13 +510,23 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   const std::vector<Field> fields = fields_for(opt.normals, opt.smooth_radius, d);
   rep.ms_offset = ms_since(t0);
   t0 = Clock::now();
-  Tried chosen = build_best(mesh, geom, prepared, fields, d, opt);
+  std::deque<Directions> directions;
+  Tried chosen = build_best(mesh, geom, prepared, fields, d, opt, directions);
   TextPatch patch = std::move(chosen.built.patch);
   rep.offset_field = chosen.field;
   rep.text_area = chosen.built.text_area;
   rep.wall_faces = chosen.built.wall_faces;
   rep.folded_faces = chosen.built.folded_faces;
   if (opt.check_self_intersections) rep.self_intersections = static_cast<int>(chosen.pairs.size());
+  if (text_part && d != 0 && !opt.text_only) {
+    // The text's own solid along the very directions of the chosen patch: its offset side
+    // and walls are the patch's, so it fills the embossing (or the engraving) exactly.
+    Built solid = make_patch(mesh, prepared, chosen.dirs, d, true);
+    if (opt.check_self_intersections)
+      rep.text_part_intersections =
+          static_cast<int>(find_patch_intersections(mesh, solid.patch, opt.query).size());
+    *text_part = std::move(solid.patch);
+  }
   rep.ms_self_intersection = ms_since(t0);
 
   // 4. Checks.
@@ -564,8 +579,9 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
         const double sign = d > 0 ? 1.0 : -1.0;
         for (int step = 0; step < 10; ++step) {
           const double mid = 0.5 * (lo + hi);
+          std::deque<Directions> store;
           Tried t = build_best(mesh, geom, prepared, fields_for(opt.normals, opt.smooth_radius, sign * mid),
-                               sign * mid, opt);
+                               sign * mid, opt, store);
           (t.pairs.empty() ? lo : hi) = mid;
         }
         rep.max_valid_offset = sign * lo;

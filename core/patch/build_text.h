@@ -101,6 +101,9 @@ struct BuildReport {
   std::string invalid_reason;   // when not valid: one sentence naming glyphs, what collides
                                 // and the largest valid offset (for an error message)
   int folded_faces = 0;         // offset faces whose normal turned over (d beyond a curvature radius)
+  // With a text part asked for: its intersecting triangle pairs (exact, the solid against
+  // itself); -1 = none made or not checked.
+  int text_part_intersections = -1;
   bool thickness_checked = false;
   std::vector<std::string> warnings;  // name the glyph
 };
@@ -109,13 +112,18 @@ struct BuildReport {
 // InputError for a non-finite or absurd offset, a text-only build with offset 0, or outlines
 // that do not lie on the mesh; expected problems (deep offsets, inconsistent winding) are
 // warnings in the report.
+// `text_part`, when given for an emboss or engraving, receives the text's own watertight
+// solid (a text-only patch) offset along the same directions as the returned patch: the
+// raised volume of an embossing, the removed volume of an engraving (a 3MF's text part).
+// Imprints and text-only builds leave it untouched.
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedText& text,
-                     const BuildOptions& opt = {}, BuildReport* report = nullptr);
+                     const BuildOptions& opt = {}, BuildReport* report = nullptr,
+                     TextPatch* text_part = nullptr);
 
 // The same from contours directly (glyph names in warnings then come from `text`, if given).
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                      const std::vector<const MappedContour*>& contours,
                      const BuildOptions& opt = {}, BuildReport* report = nullptr,
-                     const MappedText* text = nullptr);
+                     const MappedText* text = nullptr, TextPatch* text_part = nullptr);
 
 }  // namespace geotext

@@ -7,12 +7,6 @@
 
 namespace geotext {
 
-std::string glyph_label(const MappedText* text, int glyph) {
-  if (text && glyph >= 0 && glyph < static_cast<int>(text->glyphs.size()))
-    return "'" + text->glyphs[glyph].text + "' (glyph " + std::to_string(glyph) + ")";
-  return "glyph " + std::to_string(glyph);
-}
-
 std::vector<GlyphCollision> describe_intersections(const Mesh& base, const MeshGeometry& geom,
                                                    const TextPatch& patch,
                                                    const std::vector<PatchIntersection>& pairs,

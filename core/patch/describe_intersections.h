@@ -13,8 +13,6 @@
 
 namespace geotext {
 
-// "'e' (glyph 3)" when `text` names the glyph, else "glyph 3".
-std::string glyph_label(const MappedText* text, int glyph);
 
 // The pairs grouped by glyph and by what the glyph meets: the same glyph ("itself"), another
 // glyph, a kept base face facing away from the glyph ("the far side of a thin part") or

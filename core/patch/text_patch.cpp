@@ -1,10 +1,15 @@
 // Shading normals of a text patch (see the header).
 #include "core/patch/text_patch.h"
 
+#include <cmath>
+
 namespace geotext {
 
 std::vector<Vec3> patch_corner_normals(const TextPatch& patch, const std::vector<Vec3>& base_positions,
-                                       const std::vector<Vec3>& base_normals) {
+                                       const std::vector<Vec3>& base_normals,
+                                       const CreaseNormals* crease) {
+  const double min_dot =
+      !crease || crease->crease_degrees >= 180 ? -2.0 : std::cos(crease->crease_degrees * M_PI / 180.0);
   const int nb = patch.base_vertex_count;
   const bool have_normals = patch.vertex_normals.size() == patch.vertices.size();
   const bool have_kinds = patch.face_kind.size() == patch.faces.size();
@@ -22,10 +27,18 @@ std::vector<Vec3> patch_corner_normals(const TextPatch& patch, const std::vector
     for (int v : c) {
       Vec3 s = n;
       if (!flat) {
-        if (v < nb && static_cast<size_t>(v) < base_normals.size())
+        if (v < nb && crease && static_cast<size_t>(v) + 1 < crease->vertex_first.size()) {
+          double best = -3;
+          for (int i = crease->vertex_first[v]; i < crease->vertex_first[v + 1]; ++i) {
+            const Vec3& m = crease->class_normal[crease->class_of_vertex[i]];
+            if (glm::dot(m, n) > best) best = glm::dot(m, n), s = m;
+          }
+        } else if (v < nb && static_cast<size_t>(v) < base_normals.size()) {
           s = base_normals[v];
-        else if (v >= nb && have_normals)
+        } else if (v >= nb && have_normals) {
           s = patch.vertex_normals[v - nb];
+        }
+        if (glm::dot(s, n) < min_dot) s = n;
       }
       out.push_back(s);
     }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/base/types.h"
+#include "core/geodesic/crease_normals.h"
 
 namespace geotext {
 
@@ -52,7 +53,12 @@ struct TextPatch {
 // wall corners take the wall's face normal, a crease at the top edge. A patch without
 // vertex_normals / face_kind (made by hand) falls back to face normals for new vertices and
 // for text faces. base_positions / base_normals are the base mesh's (MeshGeometry's).
+// With `crease` (the base's crease normals, core/geodesic/crease_normals.h) sharp edges
+// stay sharp across the patch too: a corner at a base vertex takes, of that vertex's
+// classes, the normal closest to its face's, and any corner whose normal is further than the
+// crease angle from its face's normal shades with the face's.
 std::vector<Vec3> patch_corner_normals(const TextPatch& patch, const std::vector<Vec3>& base_positions,
-                                       const std::vector<Vec3>& base_normals);
+                                       const std::vector<Vec3>& base_normals,
+                                       const CreaseNormals* crease = nullptr);
 
 }  // namespace geotext

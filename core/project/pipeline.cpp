@@ -214,6 +214,15 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   times.self_intersection_ms = lt.self_intersection_ms;
   times.collision_ms = lt.collision_ms;
   check_mapped(out.text, index);
+  std::vector<PrintFinding> printability;
+  if (options.min_feature > 0 || options.min_height > 0) {
+    PrintabilityOptions po;
+    po.min_feature = options.min_feature;
+    po.min_height = item.text_only ? 0.0 : options.min_height;
+    po.offset = item.offset;
+    po.unit = options.unit_suffix;
+    printability = check_printability(pm.geometry, out.text, po);
+  }
 
   checkpoint(options, PipelineStage::Build, index);
   auto t0 = Clock::now();
@@ -224,12 +233,15 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   build_opt.find_max_valid_offset = options.find_max_valid_offset;
   build_opt.query = &pm.query;
   build_opt.cancel = options.cancel;
-  out.patch = build_text(pm.mesh, pm.geometry, out.text, build_opt, &out.build);
+  out.patch = build_text(pm.mesh, pm.geometry, out.text, build_opt, &out.build,
+                         options.text_parts ? &out.text_part : nullptr);
   times.text_generation_ms = ms_since(t0);
   check_region(pm, out.patch, index);
   check_winding(out.build, out.text, item, index);
 
   report = make_item_report(item, *front->run, out.text, ic);
+  for (const PrintFinding& f : printability) report.warnings.push_back("printability: " + f.message);
+  report.printability = std::move(printability);
   const BuildReport& b = out.build;
   report.warnings.insert(report.warnings.end(), b.warnings.begin(), b.warnings.end());
   report.volume_change = b.volume_change;
@@ -240,6 +252,16 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   report.offset_field = b.offset_field;
   report.collisions = b.collisions;
   report.invalid_reason = b.invalid_reason;
+  if (b.text_part_intersections > 0) {
+    // The 3MF's text part is built along the patch's own directions, so this is rare: a
+    // bottom and a wall that meet where the patch itself is clear.
+    report.valid_solid = false;
+    const std::string why = "the text part (the text's own solid) intersects itself (" +
+                            std::to_string(b.text_part_intersections) +
+                            " intersecting triangle pairs, exact check)";
+    report.invalid_reason = report.invalid_reason.empty() ? why : report.invalid_reason + "; " + why;
+    report.warnings.push_back(why);
+  }
   report.patch_seamless = b.seamless;
   report.patch_manifold = b.manifold;
   ReportCounts& c = report.counts;
@@ -290,6 +312,10 @@ Font FontCache::get(const std::string& spec) {
 
 void build_output(const PipelineMesh& pm, PipelineResult& result) {
   auto t0 = Clock::now();
+  std::vector<const TextPatch*> parts;
+  for (const PipelineItemResult& it : result.items)
+    if (!it.text_part.faces.empty()) parts.push_back(&it.text_part);
+  if (!parts.empty()) patch_to_mesh(merge_patches(parts), result.text_part);
   if (result.patch.text_only) {
     patch_to_mesh(result.patch, result.output);
     result.output_text_faces.assign(result.output.n_faces(), true);

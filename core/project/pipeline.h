@@ -23,6 +23,7 @@
 #include "core/geodesic/mesh_geometry.h"
 #include "core/geodesic/surface_query.h"
 #include "core/layout/mapped_text.h"
+#include "core/layout/printability.h"
 #include "core/mesh/load_mesh.h"
 #include "core/mesh/mesh.h"
 #include "core/project/item_stages.h"
@@ -65,6 +66,15 @@ struct PipelineOptions {
   // When a built item intersects, search the largest valid offset of the same sign
   // (BuildOptions::find_max_valid_offset; a few more builds of that item's offset).
   bool find_max_valid_offset = true;
+  // Also build each embossed or engraved item's text part: its own watertight solid along
+  // the same directions (build_text's text_part), merged into PipelineResult::text_part by
+  // build_output. A 3MF keeps it as a separate part (core/project/model_parts.h).
+  bool text_parts = false;
+  // Printability (core/layout/printability.h), in mesh units; 0 leaves a check out. The
+  // findings go to each item's report (ItemReport::printability) and its warnings.
+  double min_feature = 0.0;
+  double min_height = 0.0;
+  std::string unit_suffix;  // after numbers in the findings' messages (" mm")
   // Names point `point` of item `item` in messages; default "items[0].curve[3]".
   std::function<std::string(size_t item, size_t point)> point_name;
   // Cooperative cancellation: once *cancel is true (set from any thread) the run throws
@@ -85,6 +95,7 @@ struct PipelineItemResult {
   PlacementCurve curve;
   MappedText text;
   TextPatch patch;  // this item alone, on the base
+  TextPatch text_part;  // PipelineOptions::text_parts: the item's text solid (empty: imprint / not asked)
   BuildReport build;  // core/patch's own figures and local checks
 };
 
@@ -93,6 +104,7 @@ struct PipelineResult {
   TextPatch patch;                     // every item's patch merged, on the base
   Mesh output;                         // base + patch, or the text solids alone (text_only)
   std::vector<bool> output_text_faces;  // per output face: true = text (SaveOptions::text_faces)
+  Mesh text_part;  // the items' text parts merged (PipelineOptions::text_parts), else empty
   Report report;
 };
 

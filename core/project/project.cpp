@@ -180,6 +180,15 @@ Project parse_project(const json& doc, const std::filesystem::path& base_dir,
     r.fail("mesh", "must be a non-empty path (relative to the project file)");
   std::filesystem::path mesh_path = mesh.get<std::string>();
   project.mesh = (mesh_path.is_absolute() ? mesh_path : base_dir / mesh_path).lexically_normal();
+  if (doc.contains("unit")) {
+    const json& unit = doc["unit"];
+    if (!unit.is_string()) r.fail("unit", "must be a length unit: mm, cm, m, in, ft or um");
+    try {
+      project.unit = parse_length_unit(unit.get<std::string>());
+    } catch (const InputError&) {
+      r.fail("unit", "must be a length unit: mm, cm, m, in, ft or um (got '" + unit.get<std::string>() + "')");
+    }
+  }
   const json& items = r.require("items");
   if (!items.is_array()) r.fail("items", "must be an array");
   for (size_t i = 0; i < items.size(); ++i)
@@ -208,6 +217,7 @@ json project_to_json(const Project& project, const std::filesystem::path& base_d
   // Relative to the project file so the pair can move together; proximate falls back to
   // the absolute path where no relative one exists.
   doc["mesh"] = std::filesystem::proximate(project.mesh, base_dir).generic_string();
+  doc["unit"] = unit_symbol(project.unit);
   json items = json::array();
   for (const auto& item : project.items) {
     json o = item.extra.is_object() ? item.extra : json::object();

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/base/length_unit.h"
 #include "core/base/types.h"
 #include "core/patch/build_text.h"
 #include "core/layout/layout_text.h"
@@ -50,6 +51,7 @@ struct Project {
   int version = kProjectVersion;
   std::filesystem::path mesh;  // absolute in memory; written relative to the project file
   std::vector<ProjectItem> items;
+  LengthUnit unit = LengthUnit::Millimeter;  // what a mesh unit is ("unit"; absent: mm)
   nlohmann::json extra = nlohmann::json::object();  // the top-level object as read
 };
 

@@ -160,6 +160,14 @@ json to_json(const Report& r) {
                                          : std::string()},
                             {"with", c.with},
                             {"pairs", c.pairs}});
+    json printability = json::array();
+    for (const PrintFinding& f : it.printability)
+      printability.push_back({{"kind", f.kind},
+                              {"glyph", f.glyph >= 0 ? json(f.glyph) : json(nullptr)},
+                              {"other_glyph", f.other >= 0 ? json(f.other) : json(nullptr)},
+                              {"width", f.width},
+                              {"where", {f.where.x, f.where.y, f.where.z}},
+                              {"message", f.message}});
     items.push_back({{"text", it.text},
                      {"font", {{"family", it.font_family}, {"file", it.font_file}}},
                      {"size", it.size},
@@ -182,6 +190,7 @@ json to_json(const Report& r) {
                      {"counts", to_json(it.counts)},
                      {"glyphs", std::move(glyphs)},
                      {"curve_points", std::move(points)},
+                     {"printability", std::move(printability)},
                      {"warnings", it.warnings}});
   }
   const OutputCheck& o = r.output;

@@ -14,6 +14,7 @@
 #include "core/base/types.h"
 #include "core/layout/layout_text.h"
 #include "core/layout/mapped_text.h"
+#include "core/layout/printability.h"
 #include "core/patch/build_text.h"
 #include "core/project/project.h"
 #include "core/project/snap_curve_points.h"
@@ -98,6 +99,7 @@ struct ItemReport {
   ReportCounts counts;
   std::vector<GlyphReport> glyphs;
   std::vector<CurvePointReport> curve_points;
+  std::vector<PrintFinding> printability;  // strokes, gaps, height below the printer's minimum
   std::vector<std::string> warnings;
 };
 

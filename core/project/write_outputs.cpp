@@ -14,6 +14,8 @@
 #include "core/export/save_file_atomic.h"
 #include "core/export/save_mesh.h"
 #include "core/mesh/load_mesh.h"
+#include "core/export/write_3mf.h"
+#include "core/project/model_parts.h"
 #include "core/project/outlines_json.h"
 
 namespace geotext {
@@ -81,7 +83,8 @@ class Staged {
 
 void check_output_paths(const OutputPaths& paths) {
   if (!paths.mesh.empty()) {
-    const auto& exts = mesh_extensions();
+    std::vector<std::string> exts = mesh_extensions();
+    exts.push_back(".3mf");  // written, not read
     std::string ext = lower_extension(paths.mesh);
     if (std::find(exts.begin(), exts.end(), ext) == exts.end()) {
       std::string list;
@@ -104,8 +107,10 @@ void check_output_paths(const OutputPaths& paths) {
   }
 }
 
+bool wants_text_parts(const OutputPaths& paths) { return lower_extension(paths.mesh) == ".3mf"; }
+
 void write_outputs(const OutputPaths& paths, const PipelineMesh& mesh, PipelineResult& result,
-                   const Project* project) {
+                   const Project& project) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   Report& report = result.report;
@@ -116,10 +121,10 @@ void write_outputs(const OutputPaths& paths, const PipelineMesh& mesh, PipelineR
     staged.add(paths.outlines, outlines_to_json(mesh.geometry, texts).dump(1) + "\n");
     report.outputs.push_back(paths.outlines.string());
   }
-  if (!paths.project.empty() && project) {
+  if (!paths.project.empty()) {
     std::error_code ec;
     auto base = fs::absolute(paths.project, ec).parent_path();
-    staged.add(paths.project, project_to_json(*project, base).dump(2) + "\n");
+    staged.add(paths.project, project_to_json(project, base).dump(2) + "\n");
     report.outputs.push_back(paths.project.string());
   }
   // The mesh goes straight to its target (save_mesh is atomic itself, and OBJ brings a .mtl
@@ -134,7 +139,13 @@ void write_outputs(const OutputPaths& paths, const PipelineMesh& mesh, PipelineR
         for (const auto& f : files) fs::remove(f, ec);
     }
   } cleanup{written};
-  if (!paths.mesh.empty()) {
+  if (wants_text_parts(paths)) {
+    ModelParts parts;
+    make_model_parts(mesh, result, project.items, project.unit, parts);
+    save_3mf(paths.mesh, parts.file);
+    written.push_back(paths.mesh);
+    report.outputs.push_back(paths.mesh.string());
+  } else if (!paths.mesh.empty()) {
     std::error_code ec;
     fs::path mtl = paths.mesh;
     mtl.replace_extension(".mtl");

@@ -25,11 +25,16 @@ struct OutputPaths {
 // names the option and the path.
 void check_output_paths(const OutputPaths& paths);
 
+// True when paths.mesh is a .3mf: run the pipeline with PipelineOptions::text_parts, since
+// the 3MF keeps the text as its own part (core/project/model_parts.h).
+bool wants_text_parts(const OutputPaths& paths);
+
 // Writes the requested files. The report is written last, with export_ms and the list of
 // files filled in (report.outputs and report.times.export_ms are updated in `result`).
-// `project` is saved to paths.project when both are given.
+// `project` holds the items as built (a 3MF's parts, unit and metadata come from it) and is
+// saved to paths.project when that is given.
 void write_outputs(const OutputPaths& paths, const PipelineMesh& mesh, PipelineResult& result,
-                   const Project* project);
+                   const Project& project);
 
 // Throws InputError with report.invalid_reason when the result is not a valid solid,
 // unless `allow` (the CLI's --allow-intersections): nothing invalid is written silently.

@@ -6,12 +6,14 @@
 #include "core/project/pipeline.h"
 #include "core/project/project.h"
 #include "core/project/write_outputs.h"
+#include "editor/cli/print_checks.h"
 #include "editor/cli/verb.h"
 
 namespace geotext::cli {
 namespace {
 
 const char* kHelp = R"(geotext build PROJECT.json [--out OUT] [--outlines OUT.json] [--report R.json]
+                     [--unit U] [--min-feature W] [--min-height H] [--strict]
                      [--allow-intersections]
 
 Rebuilds every text item of a project file (docs/CLI.md, "project file") on its mesh and
@@ -20,7 +22,12 @@ points whose stored face and barycentrics do not fit the mesh (it was re-exporte
 edited) re-snap from their stored position; the report lists each point's distance.
 
   --out OUT             the result: .glb/.gltf (base and text as separate primitives and
-                        materials), .obj, .ply, .stl, .off
+                        materials), .3mf (base and text as separate parts, for slicers),
+                        .obj, .ply, .stl, .off
+  --unit U              what one mesh unit is, for the 3MF: mm, cm, m, in, ft, um
+                        (default: the project's "unit", else mm)
+  --min-feature W, --min-height H, --strict
+                        printability findings, as for emboss
   --outlines OUT.json   the mapped outlines of every item (see docs/CLI.md)
   --report R.json       timings per stage, counts, shifts, warnings, output check
   --allow-intersections write the result even when the exact check finds that it
@@ -41,19 +48,26 @@ int run_build(Args& args) {
   out.outlines = args.value("--outlines").value_or("");
   out.report = args.value("--report").value_or("");
   const bool allow_intersections = args.flag("--allow-intersections");
+  const auto unit = args.value("--unit");
+  const PrintChecks print = read_print_checks(args);
   args.finish();
 
   Project project = load_project(*project_path);
+  if (unit) project.unit = parse_length_unit(*unit);
   if (project.items.empty())
     throw InputError(*project_path + ": the project has no items to build");
   check_output_paths(out);
 
   auto mesh = load_pipeline_mesh(project.mesh);
   FontCache fonts;
-  PipelineResult result = run_pipeline(*mesh, project.items, fonts);
+  PipelineOptions opt;
+  opt.text_parts = wants_text_parts(out);
+  apply_print_checks(print, project.unit, opt);
+  PipelineResult result = run_pipeline(*mesh, project.items, fonts, opt);
   result.report.times.load_ms = mesh->load_ms;
   refuse_invalid_solid(result, allow_intersections);
-  write_outputs(out, *mesh, result, nullptr);
+  refuse_unprintable(result, print.strict);
+  write_outputs(out, *mesh, result, project);
   for (const std::string& w : result.report.warnings)
     std::fprintf(stderr, "warning: %s\n", w.c_str());
   std::printf("%s\n", summary_line(result, out).c_str());

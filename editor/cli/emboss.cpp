@@ -7,6 +7,7 @@
 #include "core/base/errors.h"
 #include "core/project/pipeline.h"
 #include "core/project/write_outputs.h"
+#include "editor/cli/print_checks.h"
 #include "editor/cli/verb.h"
 
 namespace geotext::cli {
@@ -44,7 +45,15 @@ bounding-box diagonal is an error.
                           intersects itself or the mesh (with a warning)
   --closed                the curve is a closed loop (3 or more points)
   --out OUT               the result: .glb/.gltf (base and text as separate primitives
-                          and materials), .obj, .ply, .stl, .off
+                          and materials), .3mf (base and text as separate parts, for
+                          slicers: docs/CLI.md, "3MF"), .obj, .ply, .stl, .off
+  --unit U                what one mesh unit is: mm (default), cm, m, in, ft, um; the
+                          3MF's unit, kept in --save-project
+  --min-feature W         report strokes and gaps narrower than W on the surface (mesh
+                          units; a printer's smallest feature, e.g. 0.4 for 0.4 mm)
+  --min-height H          report an embossing lower than H (mesh units)
+  --strict                exit 1 on any printability finding (without --min-feature /
+                          --min-height: 0.4 mm each, in --unit)
   --outlines OUT.json     the mapped outlines per glyph (see docs/CLI.md)
   --report R.json         timings per stage, counts, shifts, warnings, output check
   --save-project P.json   a project file that `geotext build` rebuilds
@@ -85,6 +94,8 @@ int run_emboss(Args& args) {
   out.outlines = args.value("--outlines").value_or("");
   out.report = args.value("--report").value_or("");
   out.project = args.value("--save-project").value_or("");
+  const LengthUnit unit = parse_length_unit(args.value("--unit").value_or("mm"));
+  const PrintChecks print = read_print_checks(args);
   args.finish();
 
   item.curve = parse_curve_points(curve_text, "emboss --curve");
@@ -96,14 +107,18 @@ int run_emboss(Args& args) {
   FontCache fonts;
   PipelineOptions opt;
   opt.point_name = [](size_t, size_t p) { return "--curve point " + std::to_string(p + 1); };
+  opt.text_parts = wants_text_parts(out);
+  apply_print_checks(print, unit, opt);
   PipelineResult result = run_pipeline(*mesh, {item}, fonts, opt);
   result.report.times.load_ms = mesh->load_ms;
   refuse_invalid_solid(result, allow_intersections);
+  refuse_unprintable(result, print.strict);
 
   Project project;
   project.mesh = std::filesystem::absolute(mesh_path);
   project.items.push_back(with_snapped_curve(mesh->geometry, item, result.items[0]));
-  write_outputs(out, *mesh, result, &project);
+  project.unit = unit;
+  write_outputs(out, *mesh, result, project);
   for (const std::string& w : result.report.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   std::printf("%s\n", summary_line(result, out).c_str());
   return 0;

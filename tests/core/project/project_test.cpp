@@ -92,6 +92,17 @@ TEST(Project, DefaultsForOptionalFields) {
   EXPECT_EQ(it.align, Align::Start);
   EXPECT_EQ(it.samples, 4);
   EXPECT_EQ(it.normal_mode, OffsetNormals::Smooth);
+  EXPECT_EQ(p.unit, LengthUnit::Millimeter);  // files from before units read as mm
+}
+
+TEST(Project, TheUnitIsReadAndWritten) {
+  json doc = sample_doc();
+  doc["unit"] = "in";
+  Project p = parse_project(doc, "/base", "p.json");
+  EXPECT_EQ(p.unit, LengthUnit::Inch);
+  EXPECT_EQ(project_to_json(p, "/base")["unit"], "in");
+  p.unit = LengthUnit::Centimeter;
+  EXPECT_EQ(parse_project(project_to_json(p, "/base"), "/base", "p.json").unit, LengthUnit::Centimeter);
 }
 
 TEST(Project, RoundTripKeepsUnknownKeysAndValues) {
@@ -173,6 +184,8 @@ TEST(Project, WrongFieldsAreNamed) {
       {"/items", json::object(), "items must be an array"},
       {"/mesh", "", "mesh must be a non-empty path"},
       {"/version", "1", "version must be a positive integer"},
+      {"/unit", "furlong", "unit must be a length unit: mm, cm, m, in, ft or um (got 'furlong')"},
+      {"/unit", 25.4, "unit must be a length unit"},
   };
   for (const auto& c : cases) {
     json doc = sample_doc();
