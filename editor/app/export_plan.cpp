@@ -1,7 +1,11 @@
 #include "editor/app/export_plan.h"
 
+#include <cctype>
+
 #include "core/base/errors.h"
 #include "core/export/save_mesh.h"
+#include "core/export/write_3mf.h"
+#include "core/project/model_parts.h"
 
 namespace geotext::editor {
 
@@ -36,6 +40,26 @@ BuildRequest text_only_export_request(std::shared_ptr<const PipelineMesh> mesh,
   return req;
 }
 
+bool is_3mf(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".3mf";
+}
+
+BuildRequest model_export_request(std::shared_ptr<const PipelineMesh> mesh,
+                                  const std::vector<ProjectItem>& items,
+                                  std::vector<ItemPreview> fronts) {
+  if (items.empty()) throw InputError("there is no text to export: click a curve first");
+  BuildRequest req;
+  req.mesh = std::move(mesh);
+  req.items = items;
+  req.fronts = std::move(fronts);
+  req.options.text_parts = true;
+  req.options.check_output = false;
+  req.options.find_max_valid_offset = false;  // as for text only: the panel has it already
+  return req;
+}
+
 ExportPlan export_plan(const std::filesystem::path& path, PipelineResult result) {
   ExportPlan plan;
   plan.path = path;
@@ -53,6 +77,17 @@ ExportPlan base_mesh_plan(const std::filesystem::path& path) {
 }
 
 void write_export(const PipelineMesh& mesh, const ExportPlan& plan) {
+  if (is_3mf(plan.path)) {
+    ModelParts parts;
+    if (plan.has_text) {
+      make_model_parts(mesh, plan.result, plan.items, plan.unit, parts);
+    } else {
+      parts.file.unit = plan.unit;
+      parts.file.parts.push_back({.name = "base", .mesh = &mesh.mesh, .colour = {200, 200, 200}, .material = "base"});
+    }
+    save_3mf(plan.path, parts.file);
+    return;
+  }
   SaveOptions so;
   if (!plan.has_text) {
     save_mesh(plan.path, mesh.mesh, so);

@@ -24,7 +24,14 @@ struct ExportPlan {
   PipelineResult result;       // has_text: the built output and its report
   bool valid_solid = true;     // has_text: report.valid_solid (the plain base is not judged)
   std::string invalid_reason;  // !valid_solid: report.invalid_reason (one sentence)
+  // A 3MF's parts and metadata come from the items as built, its unit from the project.
+  std::vector<ProjectItem> items;
+  LengthUnit unit = LengthUnit::Millimeter;
 };
+
+// A .3mf path: the export keeps base and text as separate parts (core/project/model_parts.h),
+// so it is built with the text parts.
+bool is_3mf(const std::filesystem::path& path);
 
 // The items of a text-only export: each a separate text solid, an imprint one 0.1 x its size
 // thick. Their fronts stay current (text_only and the offset are the patch stage's alone).
@@ -41,13 +48,20 @@ BuildRequest text_only_export_request(std::shared_ptr<const PipelineMesh> mesh,
                                       const std::vector<ProjectItem>& items,
                                       std::vector<ItemPreview> fronts);
 
+// Exporting a 3MF of text on the mesh: `items` (buildable, previews in `fronts`) built from
+// their fronts with their text parts (PipelineOptions::text_parts), since the build on
+// screen has none. Throws InputError when there is no text.
+BuildRequest model_export_request(std::shared_ptr<const PipelineMesh> mesh,
+                                  const std::vector<ProjectItem>& items,
+                                  std::vector<ItemPreview> fronts);
+
 // The plan for what the export worker delivered (its output built).
 ExportPlan export_plan(const std::filesystem::path& path, PipelineResult result);
 // The plan for a document without buildable text: the base mesh as it is, not judged.
 ExportPlan base_mesh_plan(const std::filesystem::path& path);
 
-// Writes the planned file (text faces marked, save_mesh's formats). Throws IoError as
-// save_mesh does; nothing is left behind then.
+// Writes the planned file (text faces marked, save_mesh's formats; a .3mf with its parts).
+// Throws IoError as save_mesh does; nothing is left behind then.
 void write_export(const PipelineMesh& mesh, const ExportPlan& plan);
 
 }  // namespace geotext::editor

@@ -17,7 +17,7 @@ ExportEvent Exporter::request(const std::filesystem::path& path, bool text_only,
                               std::shared_ptr<const PipelineMesh> mesh,
                               const std::vector<ProjectItem>& items,
                               const std::vector<ItemPreview>& previews, const ShownBuild& shown,
-                              uint64_t revision) {
+                              uint64_t revision, LengthUnit unit) {
   // One export at a time: a second one would cancel the first, whose file then never comes.
   const auto* running = after_build_ ? &*after_build_ : exporting_ ? &*exporting_ : nullptr;
   if (running)
@@ -29,13 +29,19 @@ ExportEvent Exporter::request(const std::filesystem::path& path, bool text_only,
                 question_->path.string() + " first",
             true};
   mesh_ = mesh;
+  unit_ = unit;
   try {
     std::vector<ItemPreview> fronts;
     const std::vector<ProjectItem> buildable = buildable_items(items, previews, nullptr, &fronts);
+    items_ = text_only ? text_only_items(buildable) : buildable;
     if (text_only) {
       job_.request(text_only_export_request(mesh, buildable, std::move(fronts)));
     } else if (buildable.empty()) {
-      return write(base_mesh_plan(path));  // no text: the mesh as it is
+      ExportPlan plan = base_mesh_plan(path);  // no text: the mesh as it is
+      plan.unit = unit;
+      return write(plan);
+    } else if (is_3mf(path)) {
+      job_.request(model_export_request(mesh, buildable, std::move(fronts)));
     } else if (!shown.settled(revision)) {
       // The worker is building what the view will show: export that when it arrives.
       after_build_ = path;
@@ -75,6 +81,8 @@ std::optional<ExportEvent> Exporter::update(const ShownBuild& shown, uint64_t re
   exporting_.reset();
   if (!out->ok) return ExportEvent{"not exported: " + out->error, true};
   ExportPlan plan = export_plan(path, std::move(out->result));
+  plan.items = items_;
+  plan.unit = unit_;
   if (!plan.valid_solid) {
     question_ = std::move(plan);
     return ExportEvent{"not a valid solid: export " + path.string() + " anyway?"};

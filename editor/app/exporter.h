@@ -30,11 +30,12 @@ class Exporter {
  public:
   // Exports the document (`items`, `previews`, at `revision`, shown by `shown`) to `path`.
   // Refused (an error line) while another export is running or waits for its question.
+  // A .3mf is built from the previews with its text parts, in `unit`.
   ExportEvent request(const std::filesystem::path& path, bool text_only,
                       std::shared_ptr<const PipelineMesh> mesh,
                       const std::vector<ProjectItem>& items,
                       const std::vector<ItemPreview>& previews, const ShownBuild& shown,
-                      uint64_t revision);
+                      uint64_t revision, LengthUnit unit = LengthUnit::Millimeter);
   // Per frame, after the shown build was taken: an export waiting for that build goes on
   // once it is in; the export worker's delivery is written or becomes the question.
   // wait: block for the worker (the --screenshot run).
@@ -53,6 +54,8 @@ class Exporter {
   std::optional<std::filesystem::path> after_build_;  // waits for the shown build
   std::optional<std::filesystem::path> exporting_;    // the file job_ is making
   std::optional<ExportPlan> question_;
+  std::vector<ProjectItem> items_;  // the items job_ builds (a 3MF's parts and metadata)
+  LengthUnit unit_ = LengthUnit::Millimeter;
 };
 
 }  // namespace geotext::editor

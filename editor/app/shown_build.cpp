@@ -13,6 +13,9 @@ ShownBuild::Change ShownBuild::request(std::shared_ptr<const PipelineMesh> mesh,
   req.items = buildable_items(items, previews, &requested_items_, &req.fronts);
   req.options.build_output = false;  // the editor draws base + patch
   req.options.check_output = false;
+  req.options.min_feature = min_feature_;
+  req.options.min_height = min_height_;
+  req.options.unit_suffix = unit_suffix_;
   req.revision = revision;
   if (req.items.empty()) {
     job_.cancel();
@@ -41,6 +44,15 @@ ShownBuild::Change ShownBuild::take(bool wait) {
   result_items_ = requested_items_;  // take() only delivers the newest request
   have_result_ = true;
   return Change::Result;
+}
+
+void ShownBuild::set_print_checks(double min_feature, double min_height,
+                                  const std::string& unit_suffix) {
+  if (min_feature == min_feature_ && min_height == min_height_ && unit_suffix == unit_suffix_) return;
+  min_feature_ = min_feature;
+  min_height_ = min_height;
+  unit_suffix_ = unit_suffix;
+  requested_ = ~uint64_t(0);  // the shown result stays until the new one arrives
 }
 
 void ShownBuild::reset() {

@@ -28,6 +28,9 @@ class ShownBuild {
   // Takes a finished build, if any (wait: blocks until the worker is idle first, the
   // --screenshot run): Result, with result(); or Failed, with error().
   Change take(bool wait);
+  // Printability checks of the builds (PipelineOptions::min_feature, min_height, mesh
+  // units; 0: off). A change asks for the current revision again.
+  void set_print_checks(double min_feature, double min_height, const std::string& unit_suffix);
   void reset();  // a new mesh or document: cancel the run, forget the result
 
   // A build was asked for and has not arrived yet.
@@ -52,6 +55,8 @@ class ShownBuild {
   std::vector<size_t> result_items_;
   std::string error_;
   double wall_ms_ = 0.0;
+  double min_feature_ = 0.0, min_height_ = 0.0;
+  std::string unit_suffix_;
 };
 
 }  // namespace geotext::editor

@@ -43,7 +43,7 @@ void EditorApp::adopt(editor::LoadedScene scene) {
   }
   shown_.reset();
   mesh_ = std::move(scene.mesh);
-  renderer_->set_mesh(mesh_->geometry);
+  renderer_->set_mesh(mesh_->geometry, render_.crease_degrees);
   doc_.reset(std::move(scene.project), scene.project_file, scene.unsaved);
   live_.clear();
   panel_.offset_range.clear();
@@ -84,6 +84,10 @@ void EditorApp::update_previews() {
 }
 
 void EditorApp::request_build() {
+  const double mm = 1.0 / millimetres_per_unit(doc_.project().unit);  // mesh units
+  shown_.set_print_checks(panel_.check_printing ? panel_.min_feature_mm * mm : 0.0,
+                          panel_.check_printing ? panel_.min_height_mm * mm : 0.0,
+                          " " + unit_symbol(doc_.project().unit));
   if (shown_.request(mesh_, doc_.revision(), doc_.project().items, previews_) ==
       editor::ShownBuild::Change::Cleared)
     renderer_->clear_patch();
@@ -97,6 +101,13 @@ void EditorApp::take_build() {
       break;
     default: break;
   }
+}
+
+// View > Crease angle: the base's normals are remade and the patch shaded again.
+void EditorApp::apply_crease_angle() {
+  if (!mesh_ || static_cast<double>(render_.crease_degrees) == renderer_->crease_degrees()) return;
+  renderer_->set_mesh(mesh_->geometry, render_.crease_degrees);
+  if (shown_.have_result()) renderer_->set_patch(shown_.result().patch, mesh_->geometry);
 }
 
 void EditorApp::settle() {
@@ -129,6 +140,11 @@ void EditorApp::build_overlay() {
   copy(overlay_lines_.lines, overlay_.lines);
   copy(overlay_lines_.small_points, overlay_.small_points);
   copy(overlay_lines_.large_points, overlay_.large_points);
+  // Printability findings, where they are on the model.
+  if (shown_.have_result())
+    for (const ItemReport& item : shown_.result().report.items)
+      for (const PrintFinding& f : item.printability)
+        if (f.glyph >= 0) overlay_.large_points.push_back({glm::vec3(f.where), glm::vec4(1, 0.2f, 1, 1)});
 }
 
 void EditorApp::handle_mouse() {
@@ -169,25 +185,13 @@ void EditorApp::handle_keys() {
   if (key_pressed(GLFW_KEY_Z, C)) doc_.undo();
   if (key_pressed(GLFW_KEY_Z, C | S) || key_pressed(GLFW_KEY_Y, C)) doc_.redo();
   if (key_pressed(GLFW_KEY_Q, C)) request_quit();
-  if (key_pressed(GLFW_KEY_O, C)) {
-    browser_purpose_ = BrowserPurpose::Open;
-    browser_.open("Open mesh or project", false,
-                  {{"Meshes and projects", {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".json"}},
-                   {"All files", {}}},
-                  doc_.project().mesh);
-  }
+  if (key_pressed(GLFW_KEY_O, C)) open_open();
   if (key_pressed(GLFW_KEY_S, C) && doc_.file()) {
     save_to(*doc_.file());
   } else if (key_pressed(GLFW_KEY_S, C) || key_pressed(GLFW_KEY_S, C | S)) {
     open_save_as();
   }
-  if (key_pressed(GLFW_KEY_E, C)) {
-    browser_purpose_ = BrowserPurpose::Export;
-    browser_.open("Export mesh", true,
-                  {{"glTF binary", {".glb"}}, {"glTF", {".gltf"}}, {"OBJ", {".obj"}},
-                   {"PLY", {".ply"}}, {"STL", {".stl"}}, {"OFF", {".off"}}},
-                  doc_.project().mesh, "geotext.glb");
-  }
+  if (key_pressed(GLFW_KEY_E, C) && mesh_) open_export(false);
   if (key_pressed(GLFW_KEY_F) && mesh_) editor::frame_box(camera_, mesh_->geometry.bbox);
   if (key_pressed(GLFW_KEY_1)) editor::set_standard_view(camera_, editor::StandardView::Front);
   if (key_pressed(GLFW_KEY_2)) editor::set_standard_view(camera_, editor::StandardView::Back);
@@ -255,6 +259,7 @@ void EditorApp::frame() {
   request_build();
   take_build();
   take_export();
+  apply_crease_angle();
   frame_record_.preview_cpu_ms = cpu1 - cpu0;
   frame_record_.patch_cpu_ms = editor::thread_cpu_ms() - cpu1;
   build_overlay();

@@ -70,6 +70,7 @@ class EditorApp {
   void update_previews();
   void request_build();
   void take_build();
+  void apply_crease_angle();
   void build_overlay();
   void handle_mouse();
   void handle_keys();
@@ -81,6 +82,9 @@ class EditorApp {
   enum class UnsavedChoice { None, Save, Discard, Cancel };
   UnsavedChoice unsaved_changes_buttons();
   void open_save_as();  // the file browser for Save project as
+  void open_open();                  // the file browser for Open
+  void open_export(bool text_only);  // the file browser for Export / Export text only
+  std::filesystem::path save_folder() const;  // where Save and Export start
   // editor_files.cpp
   void save_to(const std::filesystem::path& path);
   // Starts an export (exporter_); an invalid solid waits there for the user's answer.
@@ -118,6 +122,7 @@ class EditorApp {
   FileBrowser browser_;
   enum class BrowserPurpose { None, Open, SaveAs, Export, ExportTextOnly, Screenshot, FontFile };
   BrowserPurpose browser_purpose_ = BrowserPurpose::None;
+  std::optional<std::filesystem::path> last_folder_;  // of the last file chosen in the browser
   bool quit_after_save_ = false;
   std::optional<std::filesystem::path> open_after_save_;  // save-as, then open this
   std::optional<std::filesystem::path> ask_open_;          // "unsaved changes" before opening

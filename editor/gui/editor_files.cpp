@@ -45,7 +45,8 @@ void EditorApp::save_to(const fs::path& path) {
 // (editor/app/exporter.h) and take_export() reports what it wrote or asks.
 void EditorApp::export_to(const fs::path& path, bool text_only) {
   const editor::ExportEvent e = exporter_.request(path, text_only, mesh_, doc_.project().items,
-                                                  previews_, shown_, doc_.revision());
+                                                  previews_, shown_, doc_.revision(),
+                                                  doc_.project().unit);
   message(e.message, e.error);
 }
 
@@ -109,6 +110,7 @@ void EditorApp::screenshot_ui() {
 }
 
 void EditorApp::handle_browser_result(const fs::path& p) {
+  if (!p.parent_path().empty()) last_folder_ = p.parent_path();
   BrowserPurpose purpose = browser_purpose_;
   browser_purpose_ = BrowserPurpose::None;
   fs::path path = p;

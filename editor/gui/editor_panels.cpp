@@ -66,14 +66,7 @@ void EditorApp::draw_ui() {
 void EditorApp::draw_menu() {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open...", "Ctrl+O")) {
-      browser_purpose_ = BrowserPurpose::Open;
-      browser_.open("Open mesh or project", false,
-                    {{"Meshes and projects", {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".json"}},
-                     {"Projects", {".json"}},
-                     {"All files", {}}},
-                    doc_.project().mesh);
-    }
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) open_open();
     if (ImGui::BeginMenu("Open recent", !recent_.list().empty())) {
       for (const auto& r : recent_.list())
         if (ImGui::MenuItem(r.string().c_str())) request_open(r);
@@ -98,20 +91,8 @@ void EditorApp::draw_menu() {
     if (ImGui::MenuItem("Save project as...", "Ctrl+Shift+S", false, mesh_ != nullptr))
       open_save_as();
     ImGui::Separator();
-    if (ImGui::MenuItem("Export...", "Ctrl+E", false, mesh_ != nullptr)) {
-      browser_purpose_ = BrowserPurpose::Export;
-      browser_.open("Export mesh", true,
-                    {{"glTF binary", {".glb"}}, {"glTF", {".gltf"}}, {"OBJ", {".obj"}},
-                     {"PLY", {".ply"}}, {"STL", {".stl"}}, {"OFF", {".off"}}},
-                    doc_.project().mesh, "geotext.glb");
-    }
-    if (ImGui::MenuItem("Export text only...", nullptr, false, mesh_ != nullptr)) {
-      browser_purpose_ = BrowserPurpose::ExportTextOnly;
-      browser_.open("Export the text solid", true,
-                    {{"glTF binary", {".glb"}}, {"glTF", {".gltf"}}, {"OBJ", {".obj"}},
-                     {"PLY", {".ply"}}, {"STL", {".stl"}}, {"OFF", {".off"}}},
-                    doc_.project().mesh, "geotext-text.glb");
-    }
+    if (ImGui::MenuItem("Export...", "Ctrl+E", false, mesh_ != nullptr)) open_export(false);
+    if (ImGui::MenuItem("Export text only...", nullptr, false, mesh_ != nullptr)) open_export(true);
     if (ImGui::MenuItem("Screenshot...", nullptr, false, mesh_ != nullptr)) {
       browser_purpose_ = BrowserPurpose::Screenshot;
       browser_.open("Save screenshot", true, {{"PNG", {".png"}}}, fs::current_path(),
@@ -140,6 +121,10 @@ void EditorApp::draw_menu() {
     ImGui::MenuItem("Orthographic", "5", &camera_.ortho);
     ImGui::MenuItem("Wireframe", "W", &render_.wireframe);
     ImGui::MenuItem("Flat shading", nullptr, &render_.flat);
+    ImGui::SetNextItemWidth(120);
+    ImGui::SliderFloat("Crease angle", &render_.crease_degrees, 0.0f, 180.0f, "%.0f deg");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Edges that bend more than this shade sharp (180: all smooth)");
     ImGui::Separator();
     ImGui::MenuItem("Curve", nullptr, &toggles_.curve);
     ImGui::MenuItem("Outlines", nullptr, &toggles_.outlines);
@@ -189,7 +174,36 @@ EditorApp::UnsavedChoice EditorApp::unsaved_changes_buttons() {
 void EditorApp::open_save_as() {
   browser_purpose_ = BrowserPurpose::SaveAs;
   browser_.open("Save project", true, {{"Projects", {".json"}}},
-                doc_.file().value_or(doc_.project().mesh), "project.json");
+                doc_.file() ? doc_.file()->parent_path() : save_folder(),
+                doc_.file() ? doc_.file()->filename().string() : "project.json");
+}
+
+// Open starts in the folder last used, else beside the mesh.
+void EditorApp::open_open() {
+  browser_purpose_ = BrowserPurpose::Open;
+  browser_.open("Open mesh or project", false,
+                {{"Meshes and projects", {".obj", ".ply", ".stl", ".off", ".gltf", ".glb", ".json"}},
+                 {"Projects", {".json"}},
+                 {"All files", {}}},
+                last_folder_.value_or(doc_.project().mesh));
+}
+
+// The export formats: glTF first (viewers), 3MF for slicers (base and text as parts).
+void EditorApp::open_export(bool text_only) {
+  browser_purpose_ = text_only ? BrowserPurpose::ExportTextOnly : BrowserPurpose::Export;
+  browser_.open(text_only ? "Export the text solid" : "Export mesh", true,
+                {{"glTF binary", {".glb"}}, {"3MF (slicers)", {".3mf"}}, {"glTF", {".gltf"}},
+                 {"OBJ", {".obj"}}, {"PLY", {".ply"}}, {"STL", {".stl"}}, {"OFF", {".off"}}},
+                save_folder(), text_only ? "geotext-text.glb" : "geotext.glb");
+}
+
+// Where Save and Export start: the folder last used in the file browser, else the working
+// folder; never silently the folder of the mesh, which for the bundled model is the
+// installed assets folder.
+fs::path EditorApp::save_folder() const {
+  if (last_folder_) return *last_folder_;
+  std::error_code ec;
+  return fs::current_path(ec);
 }
 
 void EditorApp::draw_modals() {

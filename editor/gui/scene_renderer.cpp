@@ -47,16 +47,14 @@ SceneRenderer::~SceneRenderer() {
   glDeleteBuffers(4, bufs);
 }
 
-void SceneRenderer::set_mesh(const MeshGeometry& geom) {
-  std::vector<MeshVertex> verts(geom.positions.size());
-  for (size_t i = 0; i < verts.size(); ++i)
-    verts[i] = {glm::vec3(geom.positions[i]),
-                i < geom.vertex_normals.size() ? glm::vec3(geom.vertex_normals[i])
-                                               : glm::vec3(0, 0, 1)};
-  std::vector<uint32_t> idx;
-  idx.reserve(geom.corners.size() * 3);
-  for (const auto& c : geom.corners)
-    for (int k : c) idx.push_back(static_cast<uint32_t>(k));
+void SceneRenderer::set_mesh(const MeshGeometry& geom, double crease_degrees) {
+  // One GPU vertex per crease class (a vertex on a sharp edge is one per side), indexed per
+  // face in face order, so the replaced faces are still index ranges.
+  crease_ = crease_normals(geom, crease_degrees);
+  std::vector<MeshVertex> verts(crease_.class_vertex.size());
+  for (size_t k = 0; k < verts.size(); ++k)
+    verts[k] = {glm::vec3(geom.positions[crease_.class_vertex[k]]), glm::vec3(crease_.class_normal[k])};
+  std::vector<uint32_t> idx(crease_.corner_class.begin(), crease_.corner_class.end());
   glBindVertexArray(base_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, base_vbo_);
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(MeshVertex)),
@@ -86,7 +84,8 @@ void SceneRenderer::set_patch(const TextPatch& patch, const MeshGeometry& geom) 
   // three draw calls. The normals (core/patch/text_patch.h) make the surface around the
   // text and the text tops shade smoothly, exactly like the base, with a crease at the
   // walls, which carry their face normal.
-  const std::vector<Vec3> normals = patch_corner_normals(patch, geom.positions, geom.vertex_normals);
+  const std::vector<Vec3> normals =
+      patch_corner_normals(patch, geom.positions, geom.vertex_normals, &crease_);
   const editor::PatchDrawOrder order = editor::patch_draw_order(patch);
   std::vector<MeshVertex> verts;
   verts.reserve(patch.faces.size() * 3);

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "core/patch/text_patch.h"
+#include "core/geodesic/crease_normals.h"
 #include "core/geodesic/mesh_geometry.h"
 #include "editor/app/camera.h"
 #include "editor/gui/gl_program.h"
@@ -20,6 +21,9 @@ namespace geotext::gui {
 
 struct RenderSettings {
   bool flat = false;         // face normals instead of smooth vertex normals
+  // Edges bending more than this shade sharp (core/geodesic/crease_normals.h): flat CAD
+  // faces look flat, smooth scans stay smooth. 180: every edge smooth.
+  float crease_degrees = 40.0f;
   bool wireframe = false;    // edges over the shaded surface
   bool show_result = true;   // the built patch (off: the plain base mesh)
   glm::vec4 background{0.17f, 0.18f, 0.2f, 1.0f};
@@ -54,7 +58,9 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  void set_mesh(const MeshGeometry& geom);  // O(mesh): once per mesh load
+  // O(mesh): once per mesh load, and when the crease angle changes (then set the patch again).
+  void set_mesh(const MeshGeometry& geom, double crease_degrees);
+  double crease_degrees() const { return crease_.crease_degrees; }
   void set_patch(const TextPatch& patch, const MeshGeometry& geom);  // O(patch)
   void clear_patch();
   // Draws into the currently bound framebuffer of width x height pixels.
@@ -74,6 +80,7 @@ class SceneRenderer {
   std::vector<const void*> range_offsets_;
   GLuint overlay_vao_ = 0, overlay_vbo_ = 0;
   glm::vec3 eye_{0.0f};
+  CreaseNormals crease_;  // of the base: its split vertices, and the patch's normals near creases
 };
 
 }  // namespace geotext::gui

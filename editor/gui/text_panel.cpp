@@ -35,6 +35,7 @@ bool draw_font_combo(TextPanelState& state, ProjectItem& item, bool& changed, bo
 // The selected item's settings; true when "File..." was pressed.
 bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t i);
 void draw_validity(const TextPanelScene& scene, size_t i);
+void draw_printing(TextPanelState& state, const TextPanelScene& scene);
 
 }  // namespace
 
@@ -94,6 +95,7 @@ bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
   ImGui::Checkbox("Flat", &scene.render.flat);
   ImGui::SameLine();
   ImGui::Checkbox("Curve", &scene.toggles.curve);
+  draw_printing(state, scene);
   ImGui::End();
   return font_file;
 }
@@ -285,6 +287,35 @@ bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t
   }
   draw_validity(scene, i);
   return font_file;
+}
+
+// For a 3D printer: the model's size in the project's unit, and the printability check of
+// the last build (findings marked on the model in magenta).
+void draw_printing(TextPanelState& state, const TextPanelScene& scene) {
+  ImGui::Separator();
+  const std::string unit = unit_symbol(scene.doc.project().unit);
+  const Vec3 size = scene.mesh->geometry.bbox.max - scene.mesh->geometry.bbox.min;
+  ImGui::Text("Model %.4g x %.4g x %.4g %s", size.x, size.y, size.z, unit.c_str());
+  ImGui::Checkbox("Check printability", &state.check_printing);
+  if (!state.check_printing) return;
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputDouble("Min feature (mm)", &state.min_feature_mm, 0.05, 0.1, "%.3g");
+  ImGui::SetNextItemWidth(90);
+  ImGui::InputDouble("Min height (mm)", &state.min_height_mm, 0.05, 0.1, "%.3g");
+  state.min_feature_mm = std::max(state.min_feature_mm, 0.0);
+  state.min_height_mm = std::max(state.min_height_mm, 0.0);
+  if (!scene.shown.have_result()) return;
+  int shown = 0, total = 0;
+  for (const ItemReport& item : scene.shown.result().report.items)
+    for (const PrintFinding& f : item.printability) {
+      if (++total > 8) continue;
+      ++shown;
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 1, 1));
+      ImGui::TextWrapped("%s", f.message.c_str());
+      ImGui::PopStyleColor();
+    }
+  if (total == 0) ImGui::TextDisabled("printable: no stroke, gap or height below the minimum");
+  if (total > shown) ImGui::TextDisabled("... and %d more (status bar warnings)", total - shown);
 }
 
 // The exact check of the last build (the red faces in the view): valid, or why not and

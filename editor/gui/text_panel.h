@@ -26,6 +26,10 @@ struct TextPanelState {
   bool families_loaded = false;
   std::string font_filter;
   std::vector<double> offset_range;  // per item: the offset slider spans +-this
+  // Printability (core/layout/printability.h), in millimetres: off until asked for.
+  bool check_printing = false;
+  double min_feature_mm = 0.4;  // a common nozzle
+  double min_height_mm = 0.4;   // two 0.2 mm layers
 };
 
 // What the panel reads and edits, owned by the editor.

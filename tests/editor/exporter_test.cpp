@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/export/write_3mf.h"
+#include "core/mesh/check_topology.h"
 #include "core/mesh/load_mesh.h"
 #include "core/patch/apply_patch.h"
 #include "tests/editor/thin_plate.h"
@@ -31,9 +33,10 @@ struct Editor {
   ShownBuild::Change request() {
     return shown.request(test::thin_plate_ptr(), revision, items, live.previews());
   }
-  ExportEvent export_to(const fs::path& path, bool text_only = false) {
+  ExportEvent export_to(const fs::path& path, bool text_only = false,
+                        LengthUnit unit = LengthUnit::Millimeter) {
     return exporter.request(path, text_only, test::thin_plate_ptr(), items, live.previews(),
-                            shown, revision);
+                            shown, revision, unit);
   }
   // Frames until the exporter reports (as the editor polls it, without blocking).
   std::optional<ExportEvent> frames() {
@@ -65,6 +68,26 @@ TEST(ShownBuild, BuildsOncePerRevisionFromThePreviews) {
   ++ed.revision;
   EXPECT_EQ(ed.request(), ShownBuild::Change::Cleared);
   EXPECT_FALSE(ed.shown.have_result());
+  EXPECT_TRUE(ed.shown.settled(ed.revision));
+}
+
+// The panel's printability check asks for the same revision again, with the findings.
+TEST(ShownBuild, PrintChecksRebuildTheRevisionWithTheirFindings) {
+  Editor ed({test::plate_item(0.02)});
+  ed.request();
+  ASSERT_EQ(ed.shown.take(true), ShownBuild::Change::Result);
+  EXPECT_TRUE(ed.shown.result().report.items[0].printability.empty());
+  // "HI" 0.4 high: its stems are about 0.04 wide, under a 0.1 feature; 0.02 is no 0.05 height.
+  ed.shown.set_print_checks(0.1, 0.05, " mm");
+  EXPECT_FALSE(ed.shown.settled(ed.revision));
+  ed.request();
+  ASSERT_EQ(ed.shown.take(true), ShownBuild::Change::Result);
+  const auto& found = ed.shown.result().report.items[0].printability;
+  int strokes = 0, heights = 0;
+  for (const PrintFinding& f : found) strokes += f.kind == "stroke", heights += f.kind == "height";
+  EXPECT_EQ(strokes, 2);  // H and I
+  EXPECT_EQ(heights, 1);
+  ed.shown.set_print_checks(0.1, 0.05, " mm");  // unchanged: nothing asked
   EXPECT_TRUE(ed.shown.settled(ed.revision));
 }
 
@@ -134,6 +157,34 @@ TEST(Exporter, TextOnlyAndNoText) {
   const ExportEvent none = empty.export_to(dir / "none.obj", true);
   EXPECT_TRUE(none.error);
   EXPECT_FALSE(fs::exists(dir / "none.obj"));
+  fs::remove_all(dir);
+}
+
+// A 3MF is built from the previews with its text part: base and text come back as two
+// closed parts in the document's unit; with no text, the base alone.
+TEST(Exporter, A3mfHasTheBaseAndTheTextAsParts) {
+  fs::path dir = geotext::test::make_temp_dir("exporter");
+  Editor ed({test::plate_item(0.02)});
+  ed.request();  // the build on screen is not what a 3MF needs: it has no text part
+  const ExportEvent started = ed.export_to(dir / "tag.3mf", false, LengthUnit::Centimeter);
+  EXPECT_FALSE(started.error) << started.message;
+  const auto done = ed.frames();
+  ASSERT_TRUE(done);
+  EXPECT_FALSE(done->error) << done->message;
+  const ReadModel m = read_3mf(dir / "tag.3mf");
+  EXPECT_EQ(m.unit, "centimeter");
+  ASSERT_EQ(m.parts.size(), 2u);
+  EXPECT_EQ(m.parts[0].name, "base");
+  EXPECT_EQ(m.parts[0].triangles.size(), test::thin_plate().mesh.n_faces());  // embossed: untouched
+  EXPECT_EQ(m.parts[1].name, "text");
+  const TopologyCheck t = check_topology(m.parts[1].triangles, static_cast<int>(m.parts[1].vertices.size()));
+  EXPECT_TRUE(t.closed && t.manifold && t.oriented);
+
+  Editor empty({});
+  EXPECT_FALSE(empty.export_to(dir / "base.3mf").error);
+  const ReadModel base = read_3mf(dir / "base.3mf");
+  ASSERT_EQ(base.parts.size(), 1u);
+  EXPECT_EQ(base.parts[0].name, "base");
   fs::remove_all(dir);
 }
 
