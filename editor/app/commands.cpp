@@ -91,6 +91,11 @@ void set_closed(EditorDocument& doc, size_t item, bool closed) {
            [&](Project& p) { item_at(p, item).closed = closed; });
 }
 
+void set_unit(EditorDocument& doc, LengthUnit unit) {
+  if (doc.project().unit == unit) return;
+  doc.edit("set unit to " + unit_symbol(unit), [&](Project& p) { p.unit = unit; });
+}
+
 bool use_largest_valid_offset(EditorDocument& doc, size_t item, const ItemValidity& v) {
   if (v.state != ItemValidity::State::Invalid || !v.max_valid_offset) return false;
   const double offset = *v.max_valid_offset;

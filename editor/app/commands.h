@@ -34,6 +34,8 @@ void insert_point(EditorDocument& doc, size_t item, size_t at, const ProjectCurv
 void move_point(EditorDocument& doc, size_t item, size_t index, const ProjectCurvePoint& p);
 void delete_point(EditorDocument& doc, size_t item, size_t index);
 void set_closed(EditorDocument& doc, size_t item, bool closed);
+// What one mesh unit is (the project's "unit"): one undo step; no geometry changes.
+void set_unit(EditorDocument& doc, LengthUnit unit);
 // Sets the item's offset to v.max_valid_offset, one undo step "use largest valid offset"
 // like a move of the offset slider. Returns false (and edits nothing) when v is not
 // Invalid or has no searched offset.

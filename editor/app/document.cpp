@@ -7,7 +7,8 @@ bool same_item(const ProjectItem& a, const ProjectItem& b) {
 }
 
 bool same_project(const Project& a, const Project& b) {
-  if (a.mesh != b.mesh || a.items.size() != b.items.size() || a.extra != b.extra) return false;
+  if (a.mesh != b.mesh || a.unit != b.unit || a.items.size() != b.items.size() || a.extra != b.extra)
+    return false;
   for (size_t i = 0; i < a.items.size(); ++i)
     if (!same_item(a.items[i], b.items[i])) return false;
   return true;

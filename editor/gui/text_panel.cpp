@@ -211,15 +211,16 @@ bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t
   e.changed |= fc, e.activated |= fa, e.deactivated |= fd;
   const double diag = scene.mesh->geometry.bbox.diagonal();
   const double size_min = diag * 1e-3, size_max = diag;
+  const std::string u = "%.4g " + unit_symbol(scene.doc.project().unit);  // lengths in its unit
   e.after_widget(ImGui::DragScalar("Size", ImGuiDataType_Double, &item.size, float(diag * 1e-3),
-                                   &size_min, &size_max, "%.4g"));
+                                   &size_min, &size_max, u.c_str()));
   e.after_widget(ImGui::Checkbox("Fit to curve", &item.fit));
   const double sp_min = -0.5, sp_max = 2.0;
   e.after_widget(ImGui::DragScalar("Spacing", ImGuiDataType_Double, &item.spacing, 0.005f,
                                    &sp_min, &sp_max, "%.3f em"));
   const double st_min = 0.0, st_max = diag * 10;
   e.after_widget(ImGui::DragScalar("Start", ImGuiDataType_Double, &item.start, float(diag * 1e-3),
-                                   &st_min, &st_max, "%.4g"));
+                                   &st_min, &st_max, u.c_str()));
   int align = static_cast<int>(item.align);
   e.after_widget(ImGui::Combo("Align", &align, "start\0center\0end\0"));
   item.align = static_cast<Align>(align);
@@ -234,16 +235,16 @@ bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t
   if (range <= 0) range = std::max(std::abs(item.offset), 0.15 * item.size);
   const double omin = -range, omax = range;
   // The value says what it does, so the middle of the slider reads "imprint", not just 0.
-  const char* offset_format = item.offset > 0   ? "emboss %.4g"
-                              : item.offset < 0 ? "engrave %.4g"
-                                                : "imprint %.4g";
+  const std::string offset_format = std::string(item.offset > 0   ? "emboss "
+                                                : item.offset < 0 ? "engrave "
+                                                                  : "imprint ") + u;
   e.after_widget(ImGui::SliderScalar("Offset", ImGuiDataType_Double, &item.offset, &omin, &omax,
-                                     offset_format));
+                                     offset_format.c_str()));
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("+ embosses, - engraves, 0 imprints (cuts the outline only)");
   const double rmin = diag * 1e-4, rmax = diag * 0.5;
   ImGui::DragScalar("Depth range", ImGuiDataType_Double, &range, float(diag * 1e-4), &rmin, &rmax,
-                    "+-%.4g");
+                    ("+-" + u).c_str());
   e.after_widget(ImGui::Checkbox("Text only", &item.text_only));
   // Through kNormalModeChoices, never a cast: the combo lists the default first, while
   // OffsetNormals keeps its order (Vertex, GlyphAverage, Smooth) for the project files.
@@ -296,6 +297,17 @@ void draw_printing(TextPanelState& state, const TextPanelScene& scene) {
   const std::string unit = unit_symbol(scene.doc.project().unit);
   const Vec3 size = scene.mesh->geometry.bbox.max - scene.mesh->geometry.bbox.min;
   ImGui::Text("Model %.4g x %.4g x %.4g %s", size.x, size.y, size.z, unit.c_str());
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(60);
+  static const LengthUnit kUnits[] = {LengthUnit::Millimeter, LengthUnit::Centimeter, LengthUnit::Meter,
+                                      LengthUnit::Inch, LengthUnit::Foot, LengthUnit::Micrometer};
+  if (ImGui::BeginCombo("Unit", unit.c_str())) {
+    for (LengthUnit choice : kUnits)
+      if (ImGui::Selectable(unit_symbol(choice).c_str(), choice == scene.doc.project().unit))
+        editor::set_unit(scene.doc, choice);
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("what one mesh unit is (saved in the project, the 3MF's unit)");
   ImGui::Checkbox("Check printability", &state.check_printing);
   if (!state.check_printing) return;
   ImGui::SetNextItemWidth(90);
@@ -333,7 +345,7 @@ void draw_validity(const TextPanelScene& scene, size_t i) {
   if (v.max_valid_offset) {
     char value[32];
     std::snprintf(value, sizeof value, "%.4g", *v.max_valid_offset);
-    ImGui::Text("Largest valid offset: %s", value);
+    ImGui::Text("Largest valid offset: %s %s", value, unit_symbol(scene.doc.project().unit).c_str());
     ImGui::SameLine();
     // While a build runs the value belongs to the inputs before the last edit.
     ImGui::BeginDisabled(scene.shown.building());

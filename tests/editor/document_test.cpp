@@ -58,6 +58,21 @@ TEST(EditorDocument, EveryCommandIsOneUndoStep) {
   EXPECT_TRUE(doc.dirty());
 }
 
+TEST(EditorDocument, TheUnitIsOneUndoStepAndSetTwiceIsOne) {
+  EditorDocument doc = fresh();
+  EXPECT_EQ(doc.project().unit, LengthUnit::Millimeter);
+  const auto before = doc.revision();
+  set_unit(doc, LengthUnit::Inch);
+  set_unit(doc, LengthUnit::Inch);  // unchanged: no second step
+  EXPECT_EQ(doc.project().unit, LengthUnit::Inch);
+  EXPECT_GT(doc.revision(), before);
+  EXPECT_EQ(doc.undo_label(), "set unit to in");
+  EXPECT_TRUE(doc.dirty());
+  ASSERT_TRUE(doc.undo());
+  EXPECT_EQ(doc.project().unit, LengthUnit::Millimeter);
+  EXPECT_FALSE(doc.can_undo());
+}
+
 TEST(EditorDocument, NewEditClearsRedo) {
   EditorDocument doc = fresh();
   append_point(doc, 0, pt(1, 1));
