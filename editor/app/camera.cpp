@@ -107,4 +107,20 @@ void set_standard_view(Camera& c, StandardView v) {
   }
 }
 
+ScaleBar scale_bar(const Camera& c, double viewport_height_px, double max_px) {
+  ScaleBar bar;
+  if (!(viewport_height_px > 0) || !(max_px > 0)) return bar;
+  // Both projections show 2 d tan(fov / 2) of the target's plane over the viewport height.
+  const double per_px = 2 * ortho_half_height(c) / viewport_height_px;
+  const double most = max_px * per_px;
+  const double decade = std::pow(10.0, std::floor(std::log10(most)));
+  for (double step : {5.0, 2.0, 1.0})
+    if (step * decade <= most) {
+      bar.length = step * decade;
+      break;
+    }
+  bar.pixels = bar.length / per_px;
+  return bar;
+}
+
 }  // namespace geotext::editor

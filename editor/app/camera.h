@@ -40,6 +40,14 @@ void pan(Camera& c, double dx_px, double dy_px, double viewport_height);
 // Zooms by `factor` (< 1 closer) toward `toward` (the surface point under the cursor, or a
 // point on the cursor ray), keeping that point under the cursor.
 void zoom_toward(Camera& c, double factor, const Vec3& toward);
+// A scale bar for the view: a round length (1, 2 or 5 x 10^k mesh units) and its length in
+// pixels at the depth of the target, at most max_px long (and more than 0.4 x max_px).
+struct ScaleBar {
+  double length = 0;  // mesh units
+  double pixels = 0;
+};
+ScaleBar scale_bar(const Camera& c, double viewport_height_px, double max_px);
+
 // Centres the box and sets the distance so it fills the view.
 void frame_box(Camera& c, const BBox& box);
 

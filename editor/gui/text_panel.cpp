@@ -103,6 +103,21 @@ bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
 void draw_status_bar(const StatusBarScene& scene) {
   ImGuiViewport* vp = ImGui::GetMainViewport();
   const float h = ImGui::GetFrameHeight() * 1.6f;
+  // The scale bar, bottom right of the view: a round length at the depth of the orbit centre.
+  const editor::ScaleBar bar = editor::scale_bar(scene.camera, vp->Size.y, 160.0);
+  if (bar.pixels > 0) {
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    const float right = vp->Pos.x + vp->Size.x - 24, y = vp->WorkPos.y + vp->WorkSize.y - h - 18;
+    const float left = right - static_cast<float>(bar.pixels);
+    const ImU32 colour = IM_COL32(230, 230, 230, 220);
+    draw->AddLine(ImVec2(left, y), ImVec2(right, y), colour, 2.0f);
+    draw->AddLine(ImVec2(left, y - 5), ImVec2(left, y + 5), colour, 2.0f);
+    draw->AddLine(ImVec2(right, y - 5), ImVec2(right, y + 5), colour, 2.0f);
+    char label[48];
+    std::snprintf(label, sizeof label, "%g %s", bar.length, unit_symbol(scene.doc.project().unit).c_str());
+    const ImVec2 size = ImGui::CalcTextSize(label);
+    draw->AddText(ImVec2(0.5f * (left + right) - 0.5f * size.x, y - size.y - 6), colour, label);
+  }
   ImGui::SetNextWindowPos(ImVec2(vp->WorkPos.x, vp->WorkPos.y + vp->WorkSize.y - h));
   ImGui::SetNextWindowSize(ImVec2(vp->WorkSize.x, h));
   ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |

@@ -49,6 +49,7 @@ bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene);
 
 struct StatusBarScene {
   const editor::EditorDocument& doc;
+  const editor::Camera& camera;  // for the scale bar above the status bar
   const std::vector<editor::ItemPreview>& previews;
   const editor::ShownBuild& shown;
   const std::string& status;  // the last message

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace geotext::editor {
 namespace {
 
@@ -87,6 +89,38 @@ TEST(Camera, FrameFitsTheBox) {
     EXPECT_GE(s.y, 0);
     EXPECT_LE(s.y, 600);
   }
+}
+
+}  // namespace
+}  // namespace geotext::editor
+
+namespace geotext::editor {
+namespace {
+
+// The bar is a round length that fits: at distance 3 and a 0.7 rad field of view a 1000 px
+// high view shows 2 x 3 tan(0.35) = 2.19 units, so 160 px are 0.350 units: the bar is 0.2
+// (1, 2 or 5 x 10^k), 91.4 px long; ten times nearer, 0.02.
+TEST(ScaleBar, ARoundLengthThatFits) {
+  Camera c;
+  c.distance = 3.0;
+  c.fov_y = 0.7;
+  const ScaleBar bar = scale_bar(c, 1000, 160);
+  EXPECT_NEAR(bar.length, 0.2, 1e-12);
+  EXPECT_NEAR(bar.pixels, 0.2 / (2 * 3 * std::tan(0.35) / 1000), 1e-9);
+  c.distance = 0.3;
+  EXPECT_NEAR(scale_bar(c, 1000, 160).length, 0.02, 1e-12);
+  c.ortho = true;  // the same extent at the target's depth
+  EXPECT_NEAR(scale_bar(c, 1000, 160).length, 0.02, 1e-12);
+  for (double d : {0.01, 0.7, 5.0, 123.0}) {
+    c.distance = d;
+    const ScaleBar b = scale_bar(c, 800, 150);
+    EXPECT_LE(b.pixels, 150 + 1e-9);
+    EXPECT_GT(b.pixels, 0.4 * 150);
+    const double mantissa = b.length / std::pow(10.0, std::floor(std::log10(b.length) + 1e-12));
+    EXPECT_TRUE(std::abs(mantissa - 1) < 1e-9 || std::abs(mantissa - 2) < 1e-9 || std::abs(mantissa - 5) < 1e-9)
+        << b.length;
+  }
+  EXPECT_EQ(scale_bar(c, 0, 150).pixels, 0);
 }
 
 }  // namespace
