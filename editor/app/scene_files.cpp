@@ -21,7 +21,7 @@ bool is_project_file(const fs::path& p) {
 
 }  // namespace
 
-LoadedScene load_scene(const fs::path& path) {
+LoadedScene load_scene(const fs::path& path, double crease_degrees) {
   LoadedScene s;
   if (is_project_file(path)) {
     s.project = load_project(path);
@@ -32,16 +32,17 @@ LoadedScene load_scene(const fs::path& path) {
     s.project.mesh = fs::absolute(path);
     s.project.items.push_back(default_item(s.mesh->geometry.bbox.diagonal()));
   }
+  s.crease = crease_normals(s.mesh->geometry, crease_degrees);
   return s;
 }
 
-bool SceneLoader::start(const fs::path& path) {
+bool SceneLoader::start(const fs::path& path, double crease_degrees) {
   if (future_.valid()) return false;
   path_ = path.string();
   since_ = std::chrono::steady_clock::now();
-  future_ = std::async(std::launch::async, [path] {
+  future_ = std::async(std::launch::async, [path, crease_degrees] {
     try {
-      return load_scene(path);
+      return load_scene(path, crease_degrees);
     } catch (const InputError& e) {
       LoadedScene s;
       s.error = e.what();

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/geodesic/crease_normals.h"
 #include "core/project/pipeline.h"
 #include "core/project/project.h"
 
@@ -22,17 +23,20 @@ struct LoadedScene {
   std::optional<std::filesystem::path> project_file;
   bool unsaved = false;  // a recovered session
   std::string error;     // why it could not be opened ("" when it was)
+  // The mesh's shading normals for the renderer (O(mesh), so made off the UI thread too).
+  std::optional<CreaseNormals> crease;
 };
 
-// A project file (.json) with its mesh, or a mesh with one new text item. Throws InputError
-// (IoError, ...) as load_project and load_mesh do.
-LoadedScene load_scene(const std::filesystem::path& path);
+// A project file (.json) with its mesh, or a mesh with one new text item, and its crease
+// normals at `crease_degrees`. Throws InputError (IoError, ...) as load_project and
+// load_mesh do.
+LoadedScene load_scene(const std::filesystem::path& path, double crease_degrees);
 
 // One open at a time on a background thread (a 1.4M-face mesh takes seconds).
 class SceneLoader {
  public:
   // Starts opening `path`; false when an open is already running.
-  bool start(const std::filesystem::path& path);
+  bool start(const std::filesystem::path& path, double crease_degrees);
   bool loading() const { return future_.valid(); }
   // The finished open, once (bad input and internal errors become LoadedScene::error).
   std::optional<LoadedScene> take();

@@ -32,9 +32,9 @@ EditorApp::EditorApp(GLFWwindow* window, bool interactive)
 
 EditorApp::~EditorApp() = default;
 
-void EditorApp::open_async(const fs::path& path) { loader_.start(path); }
+void EditorApp::open_async(const fs::path& path) { loader_.start(path, render_.crease_degrees); }
 
-void EditorApp::open_now(const fs::path& path) { adopt(editor::load_scene(path)); }
+void EditorApp::open_now(const fs::path& path) { adopt(editor::load_scene(path, render_.crease_degrees)); }
 
 void EditorApp::adopt(editor::LoadedScene scene) {
   if (!scene.error.empty()) {
@@ -43,7 +43,10 @@ void EditorApp::adopt(editor::LoadedScene scene) {
   }
   shown_.reset();
   mesh_ = std::move(scene.mesh);
-  renderer_->set_mesh(mesh_->geometry, render_.crease_degrees);
+  if (scene.crease)  // made on the loader's thread; a crease angle changed since is applied next frame
+    renderer_->set_mesh(mesh_->geometry, std::move(*scene.crease));
+  else
+    renderer_->set_mesh(mesh_->geometry, render_.crease_degrees);
   doc_.reset(std::move(scene.project), scene.project_file, scene.unsaved);
   live_.clear();
   panel_.offset_range.clear();

@@ -48,9 +48,13 @@ SceneRenderer::~SceneRenderer() {
 }
 
 void SceneRenderer::set_mesh(const MeshGeometry& geom, double crease_degrees) {
+  set_mesh(geom, crease_normals(geom, crease_degrees));
+}
+
+void SceneRenderer::set_mesh(const MeshGeometry& geom, CreaseNormals crease) {
   // One GPU vertex per crease class (a vertex on a sharp edge is one per side), indexed per
   // face in face order, so the replaced faces are still index ranges.
-  crease_ = crease_normals(geom, crease_degrees);
+  crease_ = std::move(crease);
   std::vector<MeshVertex> verts(crease_.class_vertex.size());
   for (size_t k = 0; k < verts.size(); ++k)
     verts[k] = {glm::vec3(geom.positions[crease_.class_vertex[k]]), glm::vec3(crease_.class_normal[k])};

@@ -60,6 +60,8 @@ class SceneRenderer {
 
   // O(mesh): once per mesh load, and when the crease angle changes (then set the patch again).
   void set_mesh(const MeshGeometry& geom, double crease_degrees);
+  // The same with the crease normals made already (crease_normals(geom, ...)).
+  void set_mesh(const MeshGeometry& geom, CreaseNormals crease);
   double crease_degrees() const { return crease_.crease_degrees; }
   void set_patch(const TextPatch& patch, const MeshGeometry& geom);  // O(patch)
   void clear_patch();

@@ -28,8 +28,12 @@ fs::path write_box(const fs::path& dir) {
 TEST(SceneFiles, AMeshOpensWithOneItemAndAProjectWithItsOwn) {
   const fs::path dir = geotext::test::make_temp_dir("scene_files");
   const fs::path mesh = write_box(dir);
-  LoadedScene s = load_scene(mesh);
+  LoadedScene s = load_scene(mesh, 40);
   ASSERT_TRUE(s.mesh);
+  // The renderer's normals come made: a box's 8 corners are 3 classes each, its 12 edges'
+  // inner vertices 2.
+  ASSERT_TRUE(s.crease);
+  EXPECT_EQ(s.crease->class_vertex.size(), s.mesh->geometry.positions.size() + 8 * 2 + 12 * 1);
   EXPECT_EQ(s.mesh->mesh.n_faces(), make_box({.size = {1.0, 1.0, 1.0}, .subdivisions = 2}).n_faces());
   EXPECT_FALSE(s.project_file);
   ASSERT_EQ(s.project.items.size(), 1u);
@@ -40,7 +44,9 @@ TEST(SceneFiles, AMeshOpensWithOneItemAndAProjectWithItsOwn) {
   p.items[0].text = "Saved";
   p.items.push_back(p.items[0]);
   save_project(dir / "p.json", p);
-  LoadedScene opened = load_scene(dir / "p.json");
+  LoadedScene opened = load_scene(dir / "p.json", 180);
+  ASSERT_TRUE(opened.crease);
+  EXPECT_EQ(opened.crease->class_vertex.size(), opened.mesh->geometry.positions.size());  // all smooth
   ASSERT_TRUE(opened.project_file);
   EXPECT_EQ(*opened.project_file, fs::absolute(dir / "p.json"));
   ASSERT_EQ(opened.project.items.size(), 2u);
@@ -61,8 +67,8 @@ TEST(SceneFiles, ABackgroundOpenDeliversOnceAndBadInputIsAMessage) {
   const fs::path dir = geotext::test::make_temp_dir("scene_files");
   SceneLoader loader;
   EXPECT_FALSE(loader.loading());
-  EXPECT_TRUE(loader.start(write_box(dir)));
-  EXPECT_FALSE(loader.start(dir / "other.ply"));  // one at a time
+  EXPECT_TRUE(loader.start(write_box(dir), 40));
+  EXPECT_FALSE(loader.start(dir / "other.ply", 40));  // one at a time
   auto s = finish(loader);
   ASSERT_TRUE(s);
   EXPECT_TRUE(s->error.empty()) << s->error;
@@ -71,7 +77,7 @@ TEST(SceneFiles, ABackgroundOpenDeliversOnceAndBadInputIsAMessage) {
   EXPECT_FALSE(loader.take());  // delivered once
 
   std::ofstream(dir / "broken.ply") << "ply\nformat nonsense\n";
-  EXPECT_TRUE(loader.start(dir / "broken.ply"));
+  EXPECT_TRUE(loader.start(dir / "broken.ply", 40));
   auto bad = finish(loader);
   ASSERT_TRUE(bad);
   EXPECT_FALSE(bad->mesh);
