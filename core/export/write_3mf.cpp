@@ -5,6 +5,7 @@
 #include <Model/COM/NMR_DLLInterfaces.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -159,6 +160,12 @@ std::string three_mf_bytes(const ModelFile& file) {
   check(lib3mf_writer_writetobuffer(writer.p, reinterpret_cast<BYTE*>(bytes.data()), size), writer.p,
         "3MF: cannot write the package");
   return bytes;
+}
+
+bool is_3mf_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext == ".3mf";
 }
 
 void save_3mf(const std::filesystem::path& path, const ModelFile& file) {

@@ -41,6 +41,9 @@ struct ModelFile {
 // faces than 3MF indices hold, or lib3mf refuses the model (with lib3mf's message).
 std::string three_mf_bytes(const ModelFile& file);
 
+// True for a .3mf path (any case): where a caller writes a ModelFile instead of one mesh.
+bool is_3mf_path(const std::filesystem::path& path);
+
 // three_mf_bytes written atomically (save_file_atomic): no partial file on any failure.
 void save_3mf(const std::filesystem::path& path, const ModelFile& file);
 

@@ -107,7 +107,7 @@ void check_output_paths(const OutputPaths& paths) {
   }
 }
 
-bool wants_text_parts(const OutputPaths& paths) { return lower_extension(paths.mesh) == ".3mf"; }
+bool wants_text_parts(const OutputPaths& paths) { return is_3mf_path(paths.mesh); }
 
 void write_outputs(const OutputPaths& paths, const PipelineMesh& mesh, PipelineResult& result,
                    const Project& project) {

@@ -1,7 +1,5 @@
 #include "editor/app/export_plan.h"
 
-#include <cctype>
-
 #include "core/base/errors.h"
 #include "core/export/save_mesh.h"
 #include "core/export/write_3mf.h"
@@ -40,12 +38,6 @@ BuildRequest text_only_export_request(std::shared_ptr<const PipelineMesh> mesh,
   return req;
 }
 
-bool is_3mf(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext == ".3mf";
-}
-
 BuildRequest model_export_request(std::shared_ptr<const PipelineMesh> mesh,
                                   const std::vector<ProjectItem>& items,
                                   std::vector<ItemPreview> fronts) {
@@ -77,7 +69,7 @@ ExportPlan base_mesh_plan(const std::filesystem::path& path) {
 }
 
 void write_export(const PipelineMesh& mesh, const ExportPlan& plan) {
-  if (is_3mf(plan.path)) {
+  if (is_3mf_path(plan.path)) {
     ModelParts parts;
     if (plan.has_text) {
       make_model_parts(mesh, plan.result, plan.items, plan.unit, parts);

@@ -29,9 +29,6 @@ struct ExportPlan {
   LengthUnit unit = LengthUnit::Millimeter;
 };
 
-// A .3mf path: the export keeps base and text as separate parts (core/project/model_parts.h),
-// so it is built with the text parts.
-bool is_3mf(const std::filesystem::path& path);
 
 // The items of a text-only export: each a separate text solid, an imprint one 0.1 x its size
 // thick. Their fronts stay current (text_only and the offset are the patch stage's alone).

@@ -1,6 +1,7 @@
 #include "editor/app/exporter.h"
 
 #include "core/base/errors.h"
+#include "core/export/write_3mf.h"
 
 namespace geotext::editor {
 
@@ -40,7 +41,7 @@ ExportEvent Exporter::request(const std::filesystem::path& path, bool text_only,
       ExportPlan plan = base_mesh_plan(path);  // no text: the mesh as it is
       plan.unit = unit;
       return write(plan);
-    } else if (is_3mf(path)) {
+    } else if (is_3mf_path(path)) {  // a 3MF needs the text parts (model_export_request)
       job_.request(model_export_request(mesh, buildable, std::move(fronts)));
     } else if (!shown.settled(revision)) {
       // The worker is building what the view will show: export that when it arrives.

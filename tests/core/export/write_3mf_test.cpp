@@ -107,5 +107,13 @@ TEST_F(Write3mf, AnEmptyPartOrFolderIsAnErrorAndLeavesNoFile) {
   EXPECT_THROW(read_3mf(dir_ / "missing.3mf"), IoError);
 }
 
+TEST(Write3mfPath, TheExtensionInAnyCase) {
+  EXPECT_TRUE(is_3mf_path("out/tag.3mf"));
+  EXPECT_TRUE(is_3mf_path("TAG.3MF"));
+  EXPECT_FALSE(is_3mf_path("tag.glb"));
+  EXPECT_FALSE(is_3mf_path("tag.3mf.bak"));
+  EXPECT_FALSE(is_3mf_path("3mf"));
+}
+
 }  // namespace
 }  // namespace geotext
