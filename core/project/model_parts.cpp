@@ -56,19 +56,21 @@ void make_model_parts(const PipelineMesh& pm, const PipelineResult& result,
     if (items[i].offset != 0 && result.items[i].text_part.faces.empty())
       throw InputError("items[" + std::to_string(i) + "] has no text part for the 3MF (build it with text parts)");
   }
+  // The output or the loaded mesh as they are (no copy); only a mix of raised and sunk items
+  // needs a base of its own.
+  ModelPart base;
   if (!raised) {
-    out.base = result.output;
+    base.mesh = &result.output;
     out.base_marked = result.output_text_faces;
   } else if (sunk.empty()) {
-    out.base = pm.mesh;
+    base.mesh = &pm.mesh;
   } else {
     apply_patch(pm.mesh, merge_patches(sunk), out.base, &out.base_marked);
+    base.mesh = &out.base;
   }
-  ModelPart base;
   base.name = "base";
   base.material = "base";
   base.colour = kBaseColour;
-  base.mesh = &out.base;
   if (!out.base_marked.empty()) {
     base.marked_faces = out.base_marked;
     base.marked_colour = kTextColour;

@@ -17,9 +17,10 @@
 
 namespace geotext {
 
-// The meshes a ModelFile points into (keep it alive while the ModelFile is used).
+// The parts of a 3MF. file.parts point into `mesh`'s and `result`'s meshes and into `base`:
+// keep those alive, and this in place, while the file is used.
 struct ModelParts {
-  Mesh base;                     // empty for a text-only result
+  Mesh base;                     // a base of its own (embossed and sunk items mixed), else empty
   std::vector<bool> base_marked; // per base face: imprinted or sunk text (text material)
   ModelFile file;                // parts, unit, metadata
 };
