@@ -47,6 +47,20 @@ Vec3 interpolate_normal(const Mesh& mesh, const MeshGeometry& geom, const CutVer
   return len > 0 ? n / len : Vec3(0, 0, 1);
 }
 
+// A base face holding region vertex `v`.
+int base_face_of(const Mesh& mesh, const MeshGeometry& geom, const CutVertex& v) {
+  if (v.kind == CutVertexKind::Face) return v.face;
+  if (v.kind == CutVertexKind::Vertex) {
+    std::vector<int> around;
+    vertex_faces(geom, v.base_vertex, around);
+    GEOTEXT_ASSERT(!around.empty(), "build_text: a region vertex on a base vertex without faces");
+    return around.front();
+  }
+  const auto h = mesh.halfedge_handle(OpenMesh::EdgeHandle(v.edge), 0);
+  const auto f = mesh.face_handle(h);
+  return f.is_valid() ? f.idx() : mesh.face_handle(mesh.opposite_halfedge_handle(h)).idx();
+}
+
 // What every offset of the same cut shares: the fans and pieces of T_F, each triangle's
 // glyph and the base surface's normal at each region vertex.
 struct Prepared {
@@ -60,6 +74,7 @@ struct Prepared {
   // touch, which is an intersection of the solid; stepped apart, each fan's walls meet the
   // others only at the shared surface vertex.
   std::unordered_map<int, Vec3> pinch_step;
+  std::vector<std::vector<int>> ring;  // per region vertex: its neighbours along T_F edges
 };
 
 Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& region,
@@ -131,6 +146,17 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
       p.pinch_step[c] = 0.02 * (centre - region.vertices[region.triangles[i][k]].position);
     }
   }
+  p.ring.resize(region.vertices.size());
+  for (int i = 0; i < R; ++i) {
+    if (!region.inside[i]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = region.triangles[i][k], v = region.triangles[i][(k + 1) % 3];
+      auto& ru = p.ring[u];
+      if (std::find(ru.begin(), ru.end(), v) == ru.end()) ru.push_back(v);
+      auto& rv = p.ring[v];
+      if (std::find(rv.begin(), rv.end(), u) == rv.end()) rv.push_back(u);
+    }
+  }
   p.surface.resize(region.vertices.size());
   for (size_t v = 0; v < region.vertices.size(); ++v)
     p.surface[v] = interpolate_normal(mesh, geom, region.vertices[v],
@@ -199,13 +225,15 @@ Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Pre
   }
   SmoothNormalsOptions so;
   so.radius = field.radius_factor * std::abs(d);
-  const auto smooth = smoothed_vertex_normals(geom, region.replaced_faces, so);
+  const SmoothedNormals smooth = smooth_face_normals(geom, region.replaced_faces, so);
+  // Read through a kernel a few edges wide, enough to span the faces around a point, but no
+  // wider than the diffusion's own deviation (radius / 2), so that on a CAD part a small
+  // offset's field does not reach across a crease it never diffused over.
+  const double kernel = std::min(3.0 * geom.mean_edge_length, 0.5 * so.radius);
   dir.at_vertex.resize(region.vertices.size());
   for (size_t v = 0; v < region.vertices.size(); ++v)
-    dir.at_vertex[v] = interpolate_normal(mesh, geom, region.vertices[v], [&](int b) {
-      auto it = smooth.find(b);
-      return it != smooth.end() ? it->second : geom.vertex_normals[b];
-    });
+    dir.at_vertex[v] = smoothed_normal_at(geom, smooth, base_face_of(mesh, geom, region.vertices[v]),
+                                          region.vertices[v].position, kernel);
   // A radius larger than the part (a thin plate, a small box) averages normals from all its
   // sides and can point anywhere: an offset more than 60 degrees off the surface normal is
   // no emboss or engraving, so there the surface normal is kept.
@@ -222,6 +250,7 @@ struct Built {
   std::map<int, int> folded_by_glyph;
   int wall_faces = 0;
   double text_area = 0;
+  std::vector<int> source;  // per patch vertex (patch.vertices): its region vertex
 };
 
 // Per piece of T_F (indexed by its representative triangle, Prepared::piece) the directions
@@ -244,7 +273,8 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dir
   patch.base_vertex_count = nb;
   patch.text_only = text_only;
   auto pos = [&](int v) { return region.vertices[v].position; };
-  auto new_vertex = [&](const Vec3& q, const Vec3& n) {
+  auto new_vertex = [&](const Vec3& q, const Vec3& n, int v) {
+    out.source.push_back(v);
     patch.vertices.push_back(q);
     patch.vertex_normals.push_back(n);
     return nb + static_cast<int>(patch.vertices.size()) - 1;
@@ -255,7 +285,7 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dir
     if (at_surface[v] < 0) {
       const CutVertex& cv = region.vertices[v];
       at_surface[v] = (!text_only && cv.kind == CutVertexKind::Vertex) ? cv.base_vertex
-                                                                       : new_vertex(cv.position, p.surface[v]);
+                                                                       : new_vertex(cv.position, p.surface[v], v);
     }
     return at_surface[v];
   };
@@ -277,7 +307,7 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dir
     const int v = region.triangles[tri][k];
     const Directions& dir = *dirs[p.piece[tri]];
     const Vec3 n = dir.per_piece ? dir.at_piece.at(p.piece[tri]) : dir.at_vertex[v];
-    return fan_offset[c] = new_vertex(pos(v) + pinch(c) + d * n, top_sign * p.surface[v]);
+    return fan_offset[c] = new_vertex(pos(v) + pinch(c) + d * n, top_sign * p.surface[v], v);
   };
   auto surface_fan_index = [&](int tri, int k) {
     if (!text_only) return surface_index(region.triangles[tri][k]);
@@ -285,7 +315,7 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dir
     auto it = fan_surface.find(c);
     if (it != fan_surface.end()) return it->second;
     const int v = region.triangles[tri][k];
-    return fan_surface[c] = new_vertex(pos(v) + pinch(c), low_sign * p.surface[v]);
+    return fan_surface[c] = new_vertex(pos(v) + pinch(c), low_sign * p.surface[v], v);
   };
   auto slot = [&](int tri, int v) {
     const auto& t = region.triangles[tri];
@@ -336,9 +366,16 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dir
       // a -> b runs along the boundary on the side that keeps the base orientation.
       int a = surface_fan_index(tri, ku), b = surface_fan_index(tri, kv);
       int a2 = offset_index(tri, ku), b2 = offset_index(tri, kv);
-      if (text_only && d < 0) std::swap(a, a2), std::swap(b, b2);
-      add_face(a, b, b2, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
-      add_face(a, b2, a2, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
+      if (text_only && d < 0) {
+        // Facing the other way (the solid lies above its offset side), but split along the
+        // same diagonal a-b2 as an engraving's wall: where the directions at a and b are not
+        // parallel the quad is not planar, and the inlay then still fills the engraving.
+        add_face(a, b2, b, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
+        add_face(a, a2, b2, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
+      } else {
+        add_face(a, b, b2, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
+        add_face(a, b2, a2, PatchFaceKind::Wall, p.glyph[tri], p.piece[tri]);
+      }
       out.wall_faces += 2;
     }
   }
@@ -378,22 +415,115 @@ std::map<int, int> pairs_by_piece(const Tried& t) {
   return out;
 }
 
+// Per region vertex, the direction a composition offsets it along (the first piece's at a
+// pinch; vertices outside T_F keep the surface normal).
+std::vector<Vec3> vertex_directions(const Prepared& p, const PieceDirections& dirs) {
+  const TextRegion& region = *p.region;
+  std::vector<Vec3> out = p.surface;
+  std::vector<uint8_t> done(out.size(), 0);
+  for (size_t i = 0; i < region.triangles.size(); ++i) {
+    if (!region.inside[i]) continue;
+    const Directions& dir = *dirs[p.piece[i]];
+    for (int v : region.triangles[i]) {
+      if (done[v]) continue;
+      done[v] = 1;
+      out[v] = dir.per_piece ? dir.at_piece.at(p.piece[i]) : dir.at_vertex[v];
+    }
+  }
+  return out;
+}
+
+// Region vertices of the faces in `t`'s intersecting pairs, added to `hot`.
+void mark_intersecting(const Tried& t, int nb, std::vector<uint8_t>& hot) {
+  auto mark = [&](int face) {
+    for (int pv : t.built.patch.faces[face]) {
+      if (pv < nb) continue;
+      const int v = t.built.source[pv - nb];
+      if (v >= 0) hot[v] = 1;
+    }
+  };
+  for (const PatchIntersection& x : t.pairs) {
+    mark(x.patch_face);
+    if (!x.other_is_base) mark(x.other);
+  }
+}
+
+// `base` with every connected cluster of `hot` vertices (along T_F edges) offset along the
+// cluster's mean direction: there the text is translated, which keeps its shape.
+Directions translate_clusters(const Prepared& p, const std::vector<Vec3>& base,
+                              const std::vector<uint8_t>& hot, double d) {
+  Directions out;
+  out.at_vertex = base;
+  std::vector<uint8_t> seen(base.size(), 0);
+  std::vector<int> cluster;
+  for (size_t s = 0; s < base.size(); ++s) {
+    if (!hot[s] || seen[s]) continue;
+    cluster.assign(1, static_cast<int>(s));
+    seen[s] = 1;
+    Vec3 sum(0.0);
+    for (size_t i = 0; i < cluster.size(); ++i) {
+      const int v = cluster[i];
+      sum += base[v];
+      for (int w : p.ring[v])
+        if (hot[w] && !seen[w]) seen[w] = 1, cluster.push_back(w);
+    }
+    if (!(glm::length(sum) > 0)) continue;
+    const Vec3 mean = glm::normalize(sum);
+    for (int v : cluster) out.at_vertex[v] = mean;
+  }
+  relax_folds(p, out, d);
+  return out;
+}
+
+// True when candidate a is better than b: valid before invalid, unfolded before folded,
+// fewer intersecting pairs before more.
+bool better(const Tried& a, const Tried& b) {
+  if (a.pairs.empty() != b.pairs.empty()) return a.pairs.empty();
+  if (a.pairs.empty()) return a.built.folded_faces == 0 && b.built.folded_faces > 0;
+  return a.pairs.size() < b.pairs.size();
+}
+
+// Where `best` still intersects, the text is translated: each connected cluster of region
+// vertices of intersecting faces moves along the cluster's mean direction (a narrow wedge of
+// an outline, whose two walls stand closer than the field's variation over its depth, keeps
+// its shape), the rest as before. Rounds add the vertices of what still intersects, so a
+// cluster grows until its translation holds; the best candidate is returned.
+Tried translate_in_places(const Mesh& mesh, const Prepared& p, Tried best, double d,
+                          const BuildOptions& opt, std::deque<Directions>& store) {
+  constexpr int kRounds = 4;
+  const int nb = static_cast<int>(mesh.n_vertices());
+  const std::vector<Vec3> base = vertex_directions(p, best.dirs);
+  std::vector<uint8_t> hot(base.size(), 0);
+  const std::string name = best.field + ", translated in places";
+  Tried last = best;  // a copy: its pairs seed the first round
+  for (int round = 0; round < kRounds && !best.pairs.empty(); ++round) {
+    throw_if_cancelled(opt.cancel);
+    mark_intersecting(last, nb, hot);
+    store.push_back(translate_clusters(p, base, hot, d));
+    last.field = name;
+    last.dirs = every_piece(p, store.back());
+    last.built = make_patch(mesh, p, last.dirs, d, opt.text_only);
+    last.pairs = find_patch_intersections(mesh, last.built.patch, opt.query);
+    if (better(last, best)) best = last;
+  }
+  return best;
+}
+
 // Builds the fields in order and keeps the first whose patch is free of intersections and
 // folds. Failing that, each piece of the text takes the first field under which no
 // intersection touches it (the pieces' offset copies and walls are separate, so fields can
-// be mixed), and the composition is checked like the others. Of everything built, the first
+// be mixed), and the composition is checked like the others; the best of these is then
+// translated where it still intersects (with `translate`). Of everything built, the first
 // free of intersections wins, failing that the one with the fewest intersecting pairs.
 // Without the check, the first field. The directions built are kept in `store` (a deque:
 // its elements stay put), which the result's `dirs` point into.
 Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
                  const std::vector<Field>& fields, double d, const BuildOptions& opt,
-                 std::deque<Directions>& store) {
-  std::optional<Tried> best;
-  auto better = [](const Tried& a, const Tried& b) {  // a better than b
-    if (a.pairs.empty() != b.pairs.empty()) return a.pairs.empty();
-    if (a.pairs.empty()) return a.built.folded_faces == 0 && b.built.folded_faces > 0;
-    return a.pairs.size() < b.pairs.size();
+                 std::deque<Directions>& store, bool translate = true) {
+  auto finish = [&](Tried t) {
+    return translate ? translate_in_places(mesh, p, std::move(t), d, opt, store) : t;
   };
+  std::optional<Tried> best;
   const size_t first = store.size();
   std::vector<std::map<int, int>> dirty;  // per field: pairs per piece
   for (const Field& f : fields) {
@@ -410,7 +540,6 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
     if (!best || better(t, *best)) best = std::move(t);
   }
   if (fields.size() < 2 || best->pairs.empty()) return std::move(*best);
-
   // Per piece, the first field that leaves it clean; failing that, the one with the fewest
   // pairs touching it.
   throw_if_cancelled(opt.cancel);
@@ -430,7 +559,7 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
     mixed[piece] = &store[first + pick];
     used.insert(static_cast<int>(pick));
   }
-  if (used.size() < 2) return std::move(*best);  // the same as one of the fields
+  if (used.size() < 2) return finish(std::move(*best));  // the same as one of the fields
   Tried t;
   t.field = "per piece (";
   for (int f : used) t.field += std::string(f == *used.begin() ? "" : ", ") + fields[f].name;
@@ -439,7 +568,7 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
   t.dirs = std::move(mixed);
   t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
   if (better(t, *best)) best = std::move(t);
-  return std::move(*best);
+  return finish(std::move(*best));
 }
 
 }  // namespace
@@ -580,8 +709,10 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
         for (int step = 0; step < 10; ++step) {
           const double mid = 0.5 * (lo + hi);
           std::deque<Directions> store;
+          // Without the translations: an offset valid without them is valid with them,
+          // and the bisection stays ten builds of each field.
           Tried t = build_best(mesh, geom, prepared, fields_for(opt.normals, opt.smooth_radius, sign * mid),
-                               sign * mid, opt, store);
+                               sign * mid, opt, store, false);
           (t.pairs.empty() ? lo : hi) = mid;
         }
         rep.max_valid_offset = sign * lo;

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <unordered_set>
+
+#include "core/geodesic/surface_query.h"
 
 namespace geotext {
 namespace {
@@ -15,9 +18,8 @@ Vec3 centroid(const MeshGeometry& geom, int f) {
 
 }  // namespace
 
-std::unordered_map<int, Vec3> smoothed_vertex_normals(const MeshGeometry& geom,
-                                                      const std::vector<int>& faces,
-                                                      const SmoothNormalsOptions& options) {
+SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<int>& faces,
+                                    const SmoothNormalsOptions& options) {
   // Faces within reach, by a Dijkstra over face adjacency from the text's faces.
   const double h = std::max(geom.mean_edge_length, 1e-300);
   const double reach = 2.0 * options.radius + 2.0 * geom.max_edge_length;
@@ -79,26 +81,41 @@ std::unordered_map<int, Vec3> smoothed_vertex_normals(const MeshGeometry& geom,
     }
     std::swap(w, next);
   }
-
-  // Vertex normals: angle-weighted averages of the smoothed face normals around each corner.
-  std::unordered_map<int, Vec3> out;
-  std::vector<int> around;
-  for (int f : faces)
-    for (int v : geom.corners[f]) {
-      if (out.count(v)) continue;
-      around.clear();
-      vertex_faces(geom, v, around);
-      Vec3 sum(0.0);
-      for (int g : around) {
-        auto it = local.find(g);
-        const Vec3 fn = it == local.end() ? geom.frames[g].n : w[it->second];
-        const double len = glm::length(fn);
-        if (len > 0) sum += geom.corner_angle[g][corner_of(geom, g, v)] * (fn / len);
-      }
-      const double len = glm::length(sum);
-      out[v] = len > 0 ? sum / len : geom.vertex_normals[v];
-    }
+  SmoothedNormals out;
+  out.local = std::move(local);
+  out.face_of = std::move(face_of);
+  out.normal = std::move(w);
   return out;
+}
+
+Vec3 smoothed_normal_at(const MeshGeometry& geom, const SmoothedNormals& field, int face,
+                        const Vec3& point, double kernel) {
+  auto normal_of = [&](int f) {
+    auto it = field.local.find(f);
+    const Vec3 n = it == field.local.end() ? geom.frames[f].n : field.normal[it->second];
+    const double len = glm::length(n);
+    return len > 0 ? n / len : Vec3(0.0);
+  };
+  const double k2 = kernel * kernel;
+  Vec3 sum(0.0);
+  std::vector<int> stack{face};
+  std::unordered_set<int> seen{face};
+  while (!stack.empty()) {
+    const int f = stack.back();
+    stack.pop_back();
+    const auto& c = geom.corners[f];
+    const Vec3 a = geom.positions[c[0]], b = geom.positions[c[1]], e = geom.positions[c[2]];
+    const Vec3 bary = closest_point_on_triangle(point, a, b, e);
+    const Vec3 q = bary.x * a + bary.y * b + bary.z * e;
+    const double r2 = glm::dot(q - point, q - point);
+    if (f != face && r2 >= k2) continue;  // the face holding the point always counts
+    const double w = std::max(0.0, 1.0 - r2 / k2);
+    sum += (geom.face_area[f] * w * w) * normal_of(f);
+    for (int g : geom.neighbor[f])
+      if (g >= 0 && seen.insert(g).second) stack.push_back(g);
+  }
+  const double len = glm::length(sum);
+  return len > 0 ? sum / len : normal_of(face);
 }
 
 }  // namespace geotext

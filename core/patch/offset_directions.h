@@ -3,8 +3,9 @@
 // |d| exceeds the local radius of curvature, which on a scanned surface is the size of its
 // noise. The offset instead follows the surface normal smoothed at the scale of |d|: the
 // area-weighted face normals are diffused over the faces within a few radii of the text, a
-// Gaussian of standard deviation about radius / 2, so the offset surface keeps the relief of
-// the positions (they are not moved) while its directions vary slowly enough not to fold.
+// Gaussian of standard deviation about radius / 2, and read at each point of the text through
+// a small kernel, so the offset surface keeps the relief of the positions (they are not
+// moved) while its directions vary slowly enough not to fold.
 #pragma once
 
 #include <unordered_map>
@@ -19,11 +20,25 @@ struct SmoothNormalsOptions {
   int max_iterations = 600;  // diffusion steps at most (cost: steps x faces near the text)
 };
 
-// Unit smoothed normals at every corner of `faces` (base face indices), keyed by base vertex.
-// Faces within about 2 x radius of `faces` (measured over the surface, centroid to centroid)
-// take part; the surface beyond does not, so the far side of a thin part never does.
-std::unordered_map<int, Vec3> smoothed_vertex_normals(const MeshGeometry& geom,
-                                                      const std::vector<int>& faces,
-                                                      const SmoothNormalsOptions& options);
+// Face normals diffused over the faces within about 2 x radius of `faces` (measured over the
+// surface, centroid to centroid); the surface beyond takes no part, so the far side of a
+// thin part never does. `normal` per face of `face_of` (area-weighted, not unit); `local`
+// maps a base face to its index there.
+struct SmoothedNormals {
+  std::unordered_map<int, int> local;
+  std::vector<int> face_of;
+  std::vector<Vec3> normal;
+};
+SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<int>& faces,
+                                    const SmoothNormalsOptions& options);
+
+// The smoothed field at `point` on base face `face`: the diffused normals of the faces within
+// `kernel` of the point (distance to the triangle), weighted by area x (1 - (r / kernel)^2)^2
+// (faces outside the diffusion take their own normal). The weights fall to zero at the
+// kernel's edge, so the field is continuous across edges and does not inherit the
+// triangulation: values at the vertices interpolated linearly vary across a needle face as
+// fast as its corners differ, over its short width, which folds walls standing on it. Unit.
+Vec3 smoothed_normal_at(const MeshGeometry& geom, const SmoothedNormals& field, int face,
+                        const Vec3& point, double kernel);
 
 }  // namespace geotext

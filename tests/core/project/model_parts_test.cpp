@@ -97,9 +97,10 @@ TEST(ModelParts, EngravedTextFillsTheEngravingOfTheBase) {
   EXPECT_EQ(base.n_faces(), r.output.n_faces());
   expect_valid_solid(base, "engraved base");
   expect_valid_solid(text, "inlay");
-  // Exact but for the text solid's pinch steps (core/patch: where the text touches itself at a
-  // vertex, its copies are moved a fiftieth into their fans to stay manifold).
-  EXPECT_NEAR(volume(base) + volume(text), 16.0, 1e-4 * volume(text));
+  // Exact: the inlay's walls split each quad along the engraving's diagonal, so the two fit
+  // where the offset directions are not parallel (a non-planar quad split the other way
+  // encloses a sliver more or less).
+  EXPECT_NEAR(volume(base) + volume(text), 16.0, 1e-9 * volume(text)) << volume(base) + volume(text) - 16.0;
   EXPECT_GT(volume(text), 1e-3);
   // The engraving's floor and walls are text faces of the base.
   const auto& marks = parts.file.parts[0].marked_faces;

@@ -1,0 +1,92 @@
+// The smoothed offset direction field read through its kernel (core/patch/offset_directions.h):
+// exact on a plane, close to the radial direction on a sphere (closer than the flat face
+// under the point), and the same whichever face holding a point it is read from.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "core/geodesic/mesh_geometry.h"
+#include "core/mesh/make_shapes.h"
+#include "core/patch/offset_directions.h"
+
+namespace geotext {
+namespace {
+
+std::vector<int> every_face(const MeshGeometry& geom) {
+  std::vector<int> faces(geom.num_faces);
+  std::iota(faces.begin(), faces.end(), 0);
+  return faces;
+}
+
+Vec3 point_in(const MeshGeometry& geom, int f, double u, double v) {
+  const auto& c = geom.corners[f];
+  return (1 - u - v) * geom.positions[c[0]] + u * geom.positions[c[1]] + v * geom.positions[c[2]];
+}
+
+double degrees(const Vec3& a, const Vec3& b) {
+  return std::acos(std::clamp(glm::dot(glm::normalize(a), glm::normalize(b)), -1.0, 1.0)) * 180 / M_PI;
+}
+
+TEST(SmoothedNormalAt, IsTheNormalOfAJitteredPlane) {
+  PlaneOptions po;
+  po.res_x = po.res_y = 12;
+  po.jitter = 0.4;
+  const MeshGeometry geom = make_mesh_geometry(make_plane(po));
+  SmoothNormalsOptions so;
+  so.radius = 0.3;
+  const SmoothedNormals field = smooth_face_normals(geom, every_face(geom), so);
+  for (int f = 0; f < geom.num_faces; f += 7) {
+    const Vec3 n = smoothed_normal_at(geom, field, f, point_in(geom, f, 0.2, 0.3), 0.15);
+    EXPECT_NEAR(n.x, 0.0, 1e-12);
+    EXPECT_NEAR(n.y, 0.0, 1e-12);
+    EXPECT_NEAR(n.z, 1.0, 1e-12);
+  }
+}
+
+TEST(SmoothedNormalAt, IsNearlyRadialOnASphereAndNearerThanTheFace) {
+  IcosphereOptions io;
+  io.subdivisions = 3;  // edges about 0.15
+  const MeshGeometry geom = make_mesh_geometry(make_icosphere(io));
+  SmoothNormalsOptions so;
+  so.radius = 0.2;
+  const SmoothedNormals field = smooth_face_normals(geom, every_face(geom), so);
+  double worst_field = 0, worst_face = 0;
+  for (int f = 0; f < geom.num_faces; f += 3) {
+    for (auto [u, v] : {std::pair{0.0, 0.0}, {0.5, 0.0}, {0.2, 0.3}, {0.1, 0.8}}) {
+      const Vec3 x = point_in(geom, f, u, v);
+      worst_field = std::max(worst_field, degrees(smoothed_normal_at(geom, field, f, x, 0.1), x));
+      worst_face = std::max(worst_face, degrees(geom.frames[f].n, x));
+    }
+  }
+  EXPECT_LT(worst_field, 3.0);
+  EXPECT_LT(worst_field, 0.5 * worst_face) << "face normals are " << worst_face << " degrees off";
+}
+
+// A point on an edge or a vertex belongs to every face around it; the field there must not
+// depend on which one it is read from (it is continuous across edges).
+TEST(SmoothedNormalAt, IsTheSameFromEitherFaceOfAnEdge) {
+  IcosphereOptions io;
+  io.subdivisions = 2;
+  const MeshGeometry geom = make_mesh_geometry(make_icosphere(io));
+  SmoothNormalsOptions so;
+  so.radius = 0.4;
+  const SmoothedNormals field = smooth_face_normals(geom, every_face(geom), so);
+  for (int f = 0; f < geom.num_faces; f += 5) {
+    for (int k = 0; k < 3; ++k) {
+      const int g = geom.neighbor[f][k];
+      ASSERT_GE(g, 0);
+      const Vec3 a = geom.positions[geom.corners[f][k]];
+      const Vec3 b = geom.positions[geom.corners[f][(k + 1) % 3]];
+      for (double t : {0.0, 0.3, 0.5}) {
+        const Vec3 x = a + t * (b - a);
+        const Vec3 from_f = smoothed_normal_at(geom, field, f, x, 0.2);
+        const Vec3 from_g = smoothed_normal_at(geom, field, g, x, 0.2);
+        EXPECT_LT(glm::length(from_f - from_g), 1e-12) << "face " << f << " edge " << k << " t " << t;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace geotext
