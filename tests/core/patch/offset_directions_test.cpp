@@ -13,10 +13,13 @@
 namespace geotext {
 namespace {
 
-std::vector<int> every_face(const MeshGeometry& geom) {
+// Face normals of every face diffused over `radius`.
+SmoothedNormals smoothed_everywhere(const MeshGeometry& geom, double radius) {
   std::vector<int> faces(geom.num_faces);
   std::iota(faces.begin(), faces.end(), 0);
-  return faces;
+  SmoothNormalsOptions so;
+  so.radius = radius;
+  return smooth_face_normals(geom, faces, so);
 }
 
 Vec3 point_in(const MeshGeometry& geom, int f, double u, double v) {
@@ -33,9 +36,7 @@ TEST(SmoothedNormalAt, IsTheNormalOfAJitteredPlane) {
   po.res_x = po.res_y = 12;
   po.jitter = 0.4;
   const MeshGeometry geom = make_mesh_geometry(make_plane(po));
-  SmoothNormalsOptions so;
-  so.radius = 0.3;
-  const SmoothedNormals field = smooth_face_normals(geom, every_face(geom), so);
+  const SmoothedNormals field = smoothed_everywhere(geom, 0.3);
   for (int f = 0; f < geom.num_faces; f += 7) {
     const Vec3 n = smoothed_normal_at(geom, field, f, point_in(geom, f, 0.2, 0.3), 0.15);
     EXPECT_NEAR(n.x, 0.0, 1e-12);
@@ -48,9 +49,7 @@ TEST(SmoothedNormalAt, IsNearlyRadialOnASphereAndNearerThanTheFace) {
   IcosphereOptions io;
   io.subdivisions = 3;  // edges about 0.15
   const MeshGeometry geom = make_mesh_geometry(make_icosphere(io));
-  SmoothNormalsOptions so;
-  so.radius = 0.2;
-  const SmoothedNormals field = smooth_face_normals(geom, every_face(geom), so);
+  const SmoothedNormals field = smoothed_everywhere(geom, 0.2);
   double worst_field = 0, worst_face = 0;
   for (int f = 0; f < geom.num_faces; f += 3) {
     for (auto [u, v] : {std::pair{0.0, 0.0}, {0.5, 0.0}, {0.2, 0.3}, {0.1, 0.8}}) {
@@ -69,9 +68,7 @@ TEST(SmoothedNormalAt, IsTheSameFromEitherFaceOfAnEdge) {
   IcosphereOptions io;
   io.subdivisions = 2;
   const MeshGeometry geom = make_mesh_geometry(make_icosphere(io));
-  SmoothNormalsOptions so;
-  so.radius = 0.4;
-  const SmoothedNormals field = smooth_face_normals(geom, every_face(geom), so);
+  const SmoothedNormals field = smoothed_everywhere(geom, 0.4);
   for (int f = 0; f < geom.num_faces; f += 5) {
     for (int k = 0; k < 3; ++k) {
       const int g = geom.neighbor[f][k];
