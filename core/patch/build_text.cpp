@@ -74,7 +74,6 @@ struct Prepared {
   // touch, which is an intersection of the solid; stepped apart, each fan's walls meet the
   // others only at the shared surface vertex.
   std::unordered_map<int, Vec3> pinch_step;
-  std::vector<std::vector<int>> ring;  // per region vertex: its neighbours along T_F edges
 };
 
 Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& region,
@@ -144,17 +143,6 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
       if (it == fan_centroid.end() || p.pinch_step.count(c)) continue;
       const Vec3 centre = it->second.first / static_cast<double>(it->second.second);
       p.pinch_step[c] = 0.02 * (centre - region.vertices[region.triangles[i][k]].position);
-    }
-  }
-  p.ring.resize(region.vertices.size());
-  for (int i = 0; i < R; ++i) {
-    if (!region.inside[i]) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int u = region.triangles[i][k], v = region.triangles[i][(k + 1) % 3];
-      auto& ru = p.ring[u];
-      if (std::find(ru.begin(), ru.end(), v) == ru.end()) ru.push_back(v);
-      auto& rv = p.ring[v];
-      if (std::find(rv.begin(), rv.end(), u) == rv.end()) rv.push_back(u);
     }
   }
   p.surface.resize(region.vertices.size());
@@ -448,10 +436,25 @@ void mark_intersecting(const Tried& t, int nb, std::vector<uint8_t>& hot) {
   }
 }
 
-// `base` with every connected cluster of `hot` vertices (along T_F edges) offset along the
+// Per region vertex, its neighbours along the edges of T_F triangles.
+std::vector<std::vector<int>> text_rings(const TextRegion& region) {
+  std::vector<std::vector<int>> ring(region.vertices.size());
+  for (size_t i = 0; i < region.triangles.size(); ++i) {
+    if (!region.inside[i]) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int u = region.triangles[i][k], v = region.triangles[i][(k + 1) % 3];
+      if (std::find(ring[u].begin(), ring[u].end(), v) == ring[u].end()) ring[u].push_back(v);
+      if (std::find(ring[v].begin(), ring[v].end(), u) == ring[v].end()) ring[v].push_back(u);
+    }
+  }
+  return ring;
+}
+
+// `base` with every connected cluster of `hot` vertices (along `ring`) offset along the
 // cluster's mean direction: there the text is translated, which keeps its shape.
-Directions translate_clusters(const Prepared& p, const std::vector<Vec3>& base,
-                              const std::vector<uint8_t>& hot, double d) {
+Directions translate_clusters(const Prepared& p, const std::vector<std::vector<int>>& ring,
+                              const std::vector<Vec3>& base, const std::vector<uint8_t>& hot,
+                              double d) {
   Directions out;
   out.at_vertex = base;
   std::vector<uint8_t> seen(base.size(), 0);
@@ -464,7 +467,7 @@ Directions translate_clusters(const Prepared& p, const std::vector<Vec3>& base,
     for (size_t i = 0; i < cluster.size(); ++i) {
       const int v = cluster[i];
       sum += base[v];
-      for (int w : p.ring[v])
+      for (int w : ring[v])
         if (hot[w] && !seen[w]) seen[w] = 1, cluster.push_back(w);
     }
     if (!(glm::length(sum) > 0)) continue;
@@ -492,19 +495,22 @@ Tried translate_in_places(const Mesh& mesh, const Prepared& p, Tried best, doubl
                           const BuildOptions& opt, std::deque<Directions>& store) {
   constexpr int kRounds = 4;
   const int nb = static_cast<int>(mesh.n_vertices());
+  if (best.pairs.empty()) return best;
+  const std::vector<std::vector<int>> ring = text_rings(*p.region);
   const std::vector<Vec3> base = vertex_directions(p, best.dirs);
   std::vector<uint8_t> hot(base.size(), 0);
+  mark_intersecting(best, nb, hot);
   const std::string name = best.field + ", translated in places";
-  Tried last = best;  // a copy: its pairs seed the first round
   for (int round = 0; round < kRounds && !best.pairs.empty(); ++round) {
     throw_if_cancelled(opt.cancel);
-    mark_intersecting(last, nb, hot);
-    store.push_back(translate_clusters(p, base, hot, d));
-    last.field = name;
-    last.dirs = every_piece(p, store.back());
-    last.built = make_patch(mesh, p, last.dirs, d, opt.text_only);
-    last.pairs = find_patch_intersections(mesh, last.built.patch, opt.query);
-    if (better(last, best)) best = last;
+    store.push_back(translate_clusters(p, ring, base, hot, d));
+    Tried t;
+    t.field = name;
+    t.dirs = every_piece(p, store.back());
+    t.built = make_patch(mesh, p, t.dirs, d, opt.text_only);
+    t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+    mark_intersecting(t, nb, hot);  // the next round's clusters grow by what still intersects
+    if (better(t, best)) best = std::move(t);
   }
   return best;
 }

@@ -83,7 +83,6 @@ SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<
   }
   SmoothedNormals out;
   out.local = std::move(local);
-  out.face_of = std::move(face_of);
   out.normal = std::move(w);
   return out;
 }

@@ -22,11 +22,10 @@ struct SmoothNormalsOptions {
 
 // Face normals diffused over the faces within about 2 x radius of `faces` (measured over the
 // surface, centroid to centroid); the surface beyond takes no part, so the far side of a
-// thin part never does. `normal` per face of `face_of` (area-weighted, not unit); `local`
-// maps a base face to its index there.
+// thin part never does. `normal` per face reached (area-weighted, not unit); `local` maps a
+// base face to its index there.
 struct SmoothedNormals {
   std::unordered_map<int, int> local;
-  std::vector<int> face_of;
   std::vector<Vec3> normal;
 };
 SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<int>& faces,
