@@ -12,7 +12,7 @@ and a signed offset drawn from --offset-range times that size (or 0 for an impri
 
 Each emboss ends in one class: valid, refused (exit 1, nothing written), invalid_warned /
 invalid_silent (exit 0 but the file is not a valid closed solid; warned when the report or
-stderr speaks of an intersection), left_file (exit 1 but a file was left), no_output (exit 0
+stderr speaks of an intersection, or, for a file that is only open, says the output is open), left_file (exit 1 but a file was left), no_output (exit 0
 without the file), crash (a signal, a sanitizer report or another exit code), hang (timeout).
 Input meshes that are not valid solids themselves are tallied apart: the headline is the share
 of valid closed solids over placements on valid-solid inputs.
@@ -322,7 +322,9 @@ def fit_size(args, surface, word, curve, mapping, work):
     return None, first_line(err) or "layout exit %s" % rc
 
 
-def warned_about_intersections(stderr, report):
+def warned_about_defects(stderr, report, checked):
+    """Whether the run said what is wrong with its file: an intersection, or (for a file that
+    is only open) that the output is open."""
     texts = [line for line in stderr.splitlines() if line.startswith("warning:")]
     texts += report.get("warnings", [])
     for item in [report] + report.get("items", []):
@@ -331,7 +333,10 @@ def warned_about_intersections(stderr, report):
             return True
         if item.get("valid_solid") is False:
             return True
-    return any("intersect" in t for t in texts)
+    if any("intersect" in t for t in texts):
+        return True
+    only_open = checked.get("closed") is False and not checked.get("self_intersection_pairs")
+    return only_open and any("output is open" in t for t in texts)
 
 
 def run_case(args, index, surfaces, work_root):
@@ -386,7 +391,7 @@ def run_case(args, index, surfaces, work_root):
         if checked["valid"]:
             cls, message = "valid", ""
         else:
-            cls = "invalid_warned" if warned_about_intersections(stderr, report) else "invalid_silent"
+            cls = "invalid_warned" if warned_about_defects(stderr, report, checked) else "invalid_silent"
             message = checked.get("error") or "closed %s, %s self-intersection pairs, outward %s, volume %s" % (
                 checked.get("closed"), checked.get("self_intersection_pairs"),
                 checked.get("outward_oriented"), checked.get("bounds_volume"))

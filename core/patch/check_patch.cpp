@@ -27,12 +27,15 @@ std::vector<std::pair<int, int>> find_self_intersections(
   return find_intersections(pos, tris, first_checked);
 }
 
-std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh) {
+std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh,
+                                                         const std::atomic<bool>* cancel) {
   std::vector<Vec3> pos;
+  pos.reserve(mesh.n_vertices());
   for (auto v : mesh.vertices()) pos.push_back(to_glm(mesh.point(v)));
   std::vector<std::array<int, 3>> tris;
+  tris.reserve(mesh.n_faces());
   for (auto f : mesh.faces()) tris.push_back(face_corners(mesh, f));
-  return find_self_intersections(pos, tris);
+  return find_intersections(pos, tris, 0, cancel);
 }
 
 PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <utility>
 #include <vector>
 
@@ -36,8 +37,10 @@ std::vector<std::pair<int, int>> find_self_intersections(
     const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles,
     int first_checked = 0);
 
-// All intersecting face pairs of a mesh.
-std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh);
+// All intersecting face pairs of a mesh ((i, i): face i is degenerate). Once *cancel is true
+// it throws Cancelled.
+std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh,
+                                                         const std::atomic<bool>* cancel = nullptr);
 
 // One intersecting pair of the output around a patch.
 struct PatchIntersection {

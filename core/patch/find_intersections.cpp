@@ -11,6 +11,8 @@
 
 #include <algorithm>
 
+#include "core/base/errors.h"
+
 namespace geotext {
 namespace {
 
@@ -66,7 +68,8 @@ bool pair_intersects(const Soup& soup, int a, int b) {
 
 std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& positions,
                                                     const std::vector<std::array<int, 3>>& triangles,
-                                                    int first_tested) {
+                                                    int first_tested,
+                                                    const std::atomic<bool>* cancel) {
   std::vector<std::pair<int, int>> out;
   Soup soup{{}, &triangles};
   soup.points.reserve(positions.size());
@@ -89,14 +92,20 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
   for (const Box& b : context) context_ptr.push_back(&b);
   for (const Box& b : tested) tested_ptr.push_back(&b);
 
+  size_t candidates = 0;
   auto report = [&](const Box* x, const Box* y) {
+    if ((++candidates & 0xfff) == 0) throw_if_cancelled(cancel);
     const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
     if (pair_intersects(soup, a, b)) out.push_back({a, b});
   };
-  CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(), report);
+  // The cutoff below which the segment tree scans instead of splitting: CGAL's default of 10
+  // suits few boxes; whole meshes (the base check) run about twice as fast at the 2000 that
+  // CGAL::Polygon_mesh_processing::self_intersections uses.
+  constexpr std::ptrdiff_t cutoff = 2000;
+  CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(), report, cutoff);
   if (!context_ptr.empty() && !tested_ptr.empty())
     CGAL::box_intersection_d(tested_ptr.begin(), tested_ptr.end(), context_ptr.begin(),
-                             context_ptr.end(), report);
+                             context_ptr.end(), report, cutoff);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <utility>
 #include <vector>
 
@@ -22,8 +23,10 @@ namespace geotext {
 // context: pairs of two context triangles are not tested, and degenerate context triangles
 // are skipped (they cannot be tested; the base mesh's own defects are not ours to report).
 // Candidates come from CGAL's box_intersection_d, so the cost follows the overlapping boxes.
+// Once *cancel is true the search throws Cancelled (core/base/errors.h).
 std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& positions,
                                                     const std::vector<std::array<int, 3>>& triangles,
-                                                    int first_tested = 0);
+                                                    int first_tested = 0,
+                                                    const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace geotext

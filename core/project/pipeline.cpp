@@ -14,6 +14,7 @@
 #include "core/patch/check_patch.h"
 #include "core/font/shape_text.h"
 #include "core/layout/layout_text.h"
+#include "core/project/base_check.h"
 #include "core/project/check_output.h"
 #include "core/patch/merge_patches.h"
 #include "core/project/snap_curve_points.h"
@@ -179,6 +180,22 @@ void check_items_apart(const PipelineMesh& pm, PipelineResult& result, const Pip
   report.warnings.push_back(report.invalid_reason);
 }
 
+// The base's own intersecting pairs that the output keeps (core/project/base_check.h): with
+// any, the output is not a valid solid however valid the text.
+void check_base_kept(const PipelineMesh& pm, PipelineResult& result) {
+  const BaseCheck& base = pm.base_check->result();
+  Report& report = result.report;
+  report.mesh_self_intersection_pairs = static_cast<int>(base.intersecting.size());
+  report.times.base_check_ms = base.ms;
+  const auto kept = kept_base_intersections(base, result.patch.replaced_faces);
+  if (kept.empty()) return;
+  const std::string why = describe_base_intersections(pm.mesh, pm.file, kept) +
+                          ", and the output keeps them: repair the mesh first";
+  report.valid_solid = false;
+  report.invalid_reason = report.invalid_reason.empty() ? why : report.invalid_reason + "; " + why;
+  report.warnings.push_back(why);
+}
+
 PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, size_t index,
                             FontCache& fonts, const PipelineOptions& options,
                             std::shared_ptr<const ItemFront> front, ItemReport& report) {
@@ -283,20 +300,24 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
 
 std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string file,
                                                        LoadReport load) {
+  auto check = std::make_unique<BaseCheckTask>(mesh);
   MeshGeometry geom = make_mesh_geometry(mesh);
   SurfaceQuery query(mesh);
-  return std::make_shared<PipelineMesh>(PipelineMesh{
-      std::move(mesh), std::move(geom), std::move(query), std::move(file), std::move(load), 0.0});
+  return std::make_shared<PipelineMesh>(PipelineMesh{std::move(mesh), std::move(geom),
+                                                     std::move(query), std::move(file),
+                                                     std::move(load), 0.0, std::move(check)});
 }
 
 std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path) {
   const auto t0 = Clock::now();
   LoadedMesh loaded = load_mesh(path);
+  auto check = std::make_unique<BaseCheckTask>(loaded.mesh);
+  check->start();
   MeshGeometry geom = make_mesh_geometry(loaded.mesh);
   SurfaceQuery query(loaded.mesh);
-  auto pm = std::make_shared<PipelineMesh>(PipelineMesh{std::move(loaded.mesh), std::move(geom),
-                                                        std::move(query), path.string(),
-                                                        std::move(loaded.report), 0.0});
+  auto pm = std::make_shared<PipelineMesh>(PipelineMesh{
+      std::move(loaded.mesh), std::move(geom), std::move(query), path.string(),
+      std::move(loaded.report), 0.0, std::move(check)});
   pm->load_ms = ms_since(t0);
   return pm;
 }
@@ -345,6 +366,8 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   report.mesh_vertices = static_cast<int>(pm.mesh.n_vertices());
   report.mesh_faces = static_cast<int>(pm.mesh.n_faces());
   report.mesh_bbox_diagonal = pm.geometry.bbox.diagonal();
+  const bool check_base = options.check_base && pm.base_check && !items[0].text_only;
+  if (check_base) pm.base_check->start();
 
   for (size_t i = 0; i < items.size(); ++i) {
     ItemReport ir;
@@ -361,6 +384,7 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   for (const PipelineItemResult& it : result.items) patches.push_back(&it.patch);
   result.patch = merge_patches(patches);  // throws InputError naming overlapping items
   check_items_apart(pm, result, options);
+  if (check_base) check_base_kept(pm, result);
 
   if (options.build_output) {
     checkpoint(options, PipelineStage::Output);
@@ -379,6 +403,11 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
                                 " boundary edges, " +
                                 std::to_string(report.output.non_manifold_vertices) +
                                 " non-manifold vertices)");
+    if (!result.patch.text_only && !report.output.input_closed)
+      report.warnings.push_back(
+          "the input mesh is open, so the output is open too: it is not a closed solid (a 3D "
+          "printer needs one; close the mesh's holes first, or build the text as a solid of its "
+          "own, text only)");
   }
   return result;
 }

@@ -26,6 +26,7 @@
 #include "core/layout/printability.h"
 #include "core/mesh/load_mesh.h"
 #include "core/mesh/mesh.h"
+#include "core/project/base_check.h"
 #include "core/project/item_stages.h"
 #include "core/project/project.h"
 #include "core/project/report.h"
@@ -41,11 +42,15 @@ struct PipelineMesh {
   std::string file;       // where it came from, for the report ("" if generated)
   LoadReport load;        // what the loader repaired or dropped (empty if generated)
   double load_ms = 0.0;   // reading the file and building these caches (load_pipeline_mesh)
+  // The base's own self-intersections, checked once (core/project/base_check.h).
+  std::unique_ptr<BaseCheckTask> base_check = nullptr;
 };
-// Builds the caches for `mesh` (garbage-collected, triangles only).
+// Builds the caches for `mesh` (garbage-collected, triangles only); the base check is not
+// started (run_pipeline or the caller starts it).
 std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string file = "",
                                                        LoadReport load = {});
-// load_mesh(path) and the caches, timed in load_ms. Throws IoError as load_mesh does.
+// load_mesh(path) and the caches, timed in load_ms; the base check starts as soon as the mesh
+// is read, beside the caches. Throws IoError as load_mesh does.
 std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path);
 
 // Loaded fonts by spec ("" = the default font), so repeated runs do not reopen files.
@@ -62,6 +67,11 @@ class FontCache {
 struct PipelineOptions {
   bool build_output = true;  // build the output mesh (the editor can draw base + patch instead)
   bool check_output = true;  // closed/manifold check of the output mesh (O(output), needs it built)
+  // The base's own exact self-intersection check (PipelineMesh::base_check, once per mesh,
+  // started when the run starts so that it overlaps the items' builds). Base face pairs that
+  // intersect and stay in the output make report.valid_solid false; a text-only result
+  // holds no base face and does not wait for it.
+  bool check_base = true;
   double max_snap_fraction = 0.05;  // of the bbox diagonal: a farther curve point is an InputError
   // When a built item intersects, search the largest valid offset of the same sign
   // (BuildOptions::find_max_valid_offset; a few more builds of that item's offset).

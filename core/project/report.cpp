@@ -23,6 +23,7 @@ StageTimes& StageTimes::operator+=(const StageTimes& o) {
   check_ms += o.check_ms;
   load_ms += o.load_ms;
   export_ms += o.export_ms;
+  base_check_ms += o.base_check_ms;
   return *this;
 }
 
@@ -129,7 +130,8 @@ json to_json(const StageTimes& t) {
           {"apply", t.apply_ms},
           {"check", t.check_ms},
           {"load", t.load_ms},
-          {"export", t.export_ms}};
+          {"export", t.export_ms},
+          {"base_check", t.base_check_ms}};
 }
 
 json to_json(const ReportCounts& c) {
@@ -210,7 +212,10 @@ json to_json(const Report& r) {
           {"mesh", {{"file", r.mesh},
                     {"vertices", r.mesh_vertices},
                     {"faces", r.mesh_faces},
-                    {"bbox_diagonal", r.mesh_bbox_diagonal}}},
+                    {"bbox_diagonal", r.mesh_bbox_diagonal},
+                    {"self_intersection_pairs", r.mesh_self_intersection_pairs < 0
+                                                    ? json(nullptr)
+                                                    : json(r.mesh_self_intersection_pairs)}}},
           {"times_ms", to_json(r.times)},
           {"counts", to_json(r.counts)},
           {"items", std::move(items)},

@@ -37,6 +37,9 @@ struct StageTimes {
   double check_ms = 0.0;               // closed/manifold check of the output (not in total)
   double load_ms = 0.0;                // reading the mesh and building its caches (CLI; not in total)
   double export_ms = 0.0;              // writing the output files (CLI; not in total)
+  // The base mesh's own self-intersection check (core/project/base_check.h): run once per
+  // mesh on a thread of its own, beside loading and building. Not in total.
+  double base_check_ms = 0.0;
   StageTimes& operator+=(const StageTimes& o);
 };
 
@@ -121,6 +124,7 @@ struct Report {
   std::string mesh;                // the mesh file, when there is one
   int mesh_vertices = 0, mesh_faces = 0;
   double mesh_bbox_diagonal = 0.0;
+  int mesh_self_intersection_pairs = -1;  // the base's own intersecting face pairs; -1 unchecked
   StageTimes times;                // summed over the items, plus load/apply/check/export
   ReportCounts counts;             // summed over the items, plus the output mesh
   std::vector<ItemReport> items;

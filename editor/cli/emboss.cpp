@@ -42,7 +42,8 @@ bounding-box diagonal is an error.
                           scans, falls back to a wider radius, then to average),
                           per-vertex normals, or one average normal per glyph (the paper)
   --allow-intersections   write the result even when the exact check finds that it
-                          intersects itself or the mesh (with a warning)
+                          intersects itself or the mesh, or that the mesh itself
+                          self-intersects (with a warning)
   --closed                the curve is a closed loop (3 or more points)
   --out OUT               the result: .glb/.gltf (base and text as separate primitives
                           and materials), .3mf (base and text as separate parts, for

@@ -7,6 +7,8 @@
 #include "core/base/format_number.h"
 #include "core/mesh/load_mesh.h"
 #include "core/mesh/mesh_info.h"
+#include "core/patch/check_patch.h"
+#include "core/project/base_check.h"
 #include "editor/cli/verb.h"
 
 namespace geotext::cli {
@@ -21,6 +23,11 @@ int run_info(Args& args) {
   args.finish();
   LoadedMesh loaded = load_mesh(*file);
   const MeshInfo i = compute_mesh_info(loaded.mesh, &loaded.report);
+  // The exact check the builds use on the base (core/project/base_check.h): an output keeps
+  // these pairs, so a mesh with any cannot give a valid solid.
+  const auto pairs = find_self_intersections(loaded.mesh);
+  std::vector<std::string> warnings = i.warnings;
+  if (!pairs.empty()) warnings.push_back(describe_base_intersections(loaded.mesh, *file, pairs));
   if (json) {
     nlohmann::json out{
         {"file", *file},
@@ -47,7 +54,8 @@ int run_info(Args& args) {
         {"area", i.area},
         {"volume", i.volume ? nlohmann::json(*i.volume) : nlohmann::json(nullptr)},
         {"mean_edge_length", i.mean_edge_length},
-        {"warnings", i.warnings}};
+        {"self_intersection_pairs", pairs.size()},
+        {"warnings", warnings}};
     std::printf("%s\n", out.dump(2).c_str());
     return 0;
   }
@@ -81,7 +89,9 @@ int run_info(Args& args) {
   row("area", format_number(i.area));
   row("volume", i.volume ? format_number(*i.volume) : "- (not closed)");
   row("mean edge length", format_number(i.mean_edge_length));
-  for (const std::string& w : i.warnings) std::printf("  warning: %s\n", w.c_str());
+  row("self-intersections", pairs.empty() ? std::string("none (exact check)")
+                                          : std::to_string(pairs.size()) + " face pairs (exact check)");
+  for (const std::string& w : warnings) std::printf("  warning: %s\n", w.c_str());
   return 0;
 }
 
@@ -97,7 +107,8 @@ GEOTEXT_VERB("info", "counts, bbox, boundary loops, closed, non-manifold, genus 
              "reversed); connected components, boundary\n"
              "loops, whether it is closed, non-manifold vertices and edges, Euler\n"
              "characteristic, genus (closed meshes only), bounding box, surface area,\n"
-             "enclosed volume (closed meshes only) and mean edge length.\n"
+             "enclosed volume (closed meshes only), mean edge length, and the face pairs that\n"
+             "intersect (CGAL's exact predicates; a mesh with any cannot give a valid solid).\n"
              "A file that cannot be read is reported with its name and, for text formats,\n"
              "the line; the exit code is then 1.\n"
              "\n"

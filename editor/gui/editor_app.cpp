@@ -12,6 +12,7 @@
 
 #include "core/base/errors.h"
 #include "core/mesh/load_mesh.h"
+#include "core/project/base_check.h"
 #include "editor/app/commands.h"
 
 namespace geotext::gui {
@@ -43,6 +44,8 @@ void EditorApp::adopt(editor::LoadedScene scene) {
   }
   shown_.reset();
   mesh_ = std::move(scene.mesh);
+  base_check_shown_ = false;
+  base_flagged_.clear();
   if (scene.crease)  // made on the loader's thread; a crease angle changed since is applied next frame
     renderer_->set_mesh(mesh_->geometry, std::move(*scene.crease));
   else
@@ -78,6 +81,23 @@ void EditorApp::adopt(editor::LoadedScene scene) {
   }
 }
 
+void EditorApp::show_base_check(bool wait) {
+  if (!mesh_ || base_check_shown_ || !mesh_->base_check) return;
+  if (!wait && !mesh_->base_check->ready()) return;
+  base_check_shown_ = true;
+  const auto& pairs = mesh_->base_check->result().intersecting;
+  if (pairs.empty()) return;
+  std::vector<int>& faces = base_flagged_;
+  for (const auto& [a, b] : pairs) faces.insert(faces.end(), {a, b});
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  renderer_->set_flagged_faces(faces, mesh_->geometry);
+  if (interactive_)
+    message(describe_base_intersections(mesh_->mesh, mesh_->file, pairs) +
+                " (in red): what is built on it is not a valid solid either; repair the mesh first",
+            true);
+}
+
 void EditorApp::update_previews() {
   if (!mesh_) return;
   const auto& items = doc_.project().items;
@@ -110,10 +130,12 @@ void EditorApp::take_build() {
 void EditorApp::apply_crease_angle() {
   if (!mesh_ || static_cast<double>(render_.crease_degrees) == renderer_->crease_degrees()) return;
   renderer_->set_mesh(mesh_->geometry, render_.crease_degrees);
+  if (!base_flagged_.empty()) renderer_->set_flagged_faces(base_flagged_, mesh_->geometry);
   if (shown_.have_result()) renderer_->set_patch(shown_.result().patch, mesh_->geometry);
 }
 
 void EditorApp::settle() {
+  show_base_check(true);
   update_previews();
   request_build();
   take_build();
@@ -256,6 +278,7 @@ void EditorApp::frame() {
     handle_mouse();
     handle_keys();
   }
+  show_base_check(false);
   const double cpu0 = editor::thread_cpu_ms();
   update_previews();
   const double cpu1 = editor::thread_cpu_ms();

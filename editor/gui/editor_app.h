@@ -68,6 +68,9 @@ class EditorApp {
  private:
   // editor_app.cpp
   void update_previews();
+  // Once the base's own check (core/project/base_check.h) is done: its intersecting faces in
+  // red and a message; `wait`: block for it (a screenshot).
+  void show_base_check(bool wait);
   void request_build();
   void take_build();
   void apply_crease_angle();
@@ -99,6 +102,8 @@ class EditorApp {
   std::unique_ptr<SceneRenderer> renderer_;
   editor::EditorDocument doc_;
   std::shared_ptr<const PipelineMesh> mesh_;
+  bool base_check_shown_ = false;  // show_base_check ran for mesh_
+  std::vector<int> base_flagged_;  // ... and the base faces it drew in red
   editor::SceneLoader loader_;  // File > Open off the UI thread
 
   editor::Camera camera_;

@@ -28,6 +28,8 @@ SceneRenderer::SceneRenderer()
   glGenBuffers(1, &base_ibo_);
   glGenVertexArrays(1, &patch_vao_);
   glGenBuffers(1, &patch_vbo_);
+  glGenVertexArrays(1, &flagged_vao_);
+  glGenBuffers(1, &flagged_vbo_);
   glGenVertexArrays(1, &overlay_vao_);
   glGenBuffers(1, &overlay_vbo_);
   glBindVertexArray(overlay_vao_);
@@ -41,10 +43,10 @@ SceneRenderer::SceneRenderer()
 }
 
 SceneRenderer::~SceneRenderer() {
-  GLuint vaos[] = {base_vao_, patch_vao_, overlay_vao_};
-  GLuint bufs[] = {base_vbo_, base_ibo_, patch_vbo_, overlay_vbo_};
-  glDeleteVertexArrays(3, vaos);
-  glDeleteBuffers(4, bufs);
+  GLuint vaos[] = {base_vao_, patch_vao_, flagged_vao_, overlay_vao_};
+  GLuint bufs[] = {base_vbo_, base_ibo_, patch_vbo_, flagged_vbo_, overlay_vbo_};
+  glDeleteVertexArrays(4, vaos);
+  glDeleteBuffers(5, bufs);
 }
 
 void SceneRenderer::set_mesh(const MeshGeometry& geom, double crease_degrees) {
@@ -69,7 +71,29 @@ void SceneRenderer::set_mesh(const MeshGeometry& geom, CreaseNormals crease) {
                idx.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   base_faces_ = static_cast<GLsizei>(geom.corners.size());
+  flagged_verts_ = 0;
   clear_patch();
+}
+
+void SceneRenderer::set_flagged_faces(const std::vector<int>& faces, const MeshGeometry& geom) {
+  // Flat shaded: a face that intersects another is seldom smooth with its neighbours.
+  std::vector<MeshVertex> verts;
+  verts.reserve(3 * faces.size());
+  for (int f : faces) {
+    const auto& c = geom.corners[f];
+    const Vec3 n = glm::cross(geom.positions[c[1]] - geom.positions[c[0]],
+                              geom.positions[c[2]] - geom.positions[c[0]]);
+    const double len = glm::length(n);
+    const glm::vec3 unit = len > 0 ? glm::vec3(n / len) : glm::vec3(0, 0, 1);
+    for (int k = 0; k < 3; ++k) verts.push_back({glm::vec3(geom.positions[c[k]]), unit});
+  }
+  glBindVertexArray(flagged_vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, flagged_vbo_);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(verts.size() * sizeof(MeshVertex)),
+               verts.data(), GL_STATIC_DRAW);
+  mesh_attribs();
+  glBindVertexArray(0);
+  flagged_verts_ = static_cast<GLsizei>(verts.size());
 }
 
 void SceneRenderer::clear_patch() {
@@ -161,6 +185,11 @@ void SceneRenderer::draw(const editor::Camera& cam, int width, int height,
     mesh_prog_.set("u_flat", s.flat ? 1 : 0);
     mesh_prog_.set("u_color", s.base_color);
     draw_base(patch_on);
+    if (flagged_verts_) {  // at the base's own depth: GL_LEQUAL lets the later draw win
+      mesh_prog_.set("u_color", s.intersect_color);
+      glBindVertexArray(flagged_vao_);
+      glDrawArrays(GL_TRIANGLES, 0, flagged_verts_);
+    }
   }
   if (patch_on) {
     mesh_prog_.set("u_flat", s.flat ? 1 : 0);  // walls carry face normals, so smooth is right

@@ -65,6 +65,9 @@ class SceneRenderer {
   double crease_degrees() const { return crease_.crease_degrees; }
   void set_patch(const TextPatch& patch, const MeshGeometry& geom);  // O(patch)
   void clear_patch();
+  // Base faces drawn in the warning colour over the base: the base's own intersecting faces
+  // (core/project/base_check.h). Cleared by set_mesh.
+  void set_flagged_faces(const std::vector<int>& faces, const MeshGeometry& geom);
   // Draws into the currently bound framebuffer of width x height pixels.
   void draw(const editor::Camera& cam, int width, int height, const RenderSettings& s,
             const Overlay& overlay);
@@ -80,6 +83,8 @@ class SceneRenderer {
   bool patch_text_only_ = false, have_patch_ = false;
   std::vector<GLsizei> range_counts_;    // base index ranges between replaced faces
   std::vector<const void*> range_offsets_;
+  GLuint flagged_vao_ = 0, flagged_vbo_ = 0;
+  GLsizei flagged_verts_ = 0;
   GLuint overlay_vao_ = 0, overlay_vbo_ = 0;
   glm::vec3 eye_{0.0f};
   CreaseNormals crease_;  // of the base: its split vertices, and the patch's normals near creases

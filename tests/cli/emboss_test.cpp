@@ -13,6 +13,7 @@
 #include "core/mesh/make_shapes.h"
 #include "core/mesh/mesh_info.h"
 #include "core/project/project.h"
+#include "tests/support/crossing_boxes.h"
 #include "tests/support/test_support.h"
 
 namespace geotext {
@@ -275,6 +276,48 @@ TEST(Emboss, InvalidSolidIsRefusedUnlessAllowed) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("no self-intersection (exact check)"), std::string::npos) << r.out;
   EXPECT_TRUE(read_json(box.dir / "ok.json")["items"][0]["valid_solid"].get<bool>());
+}
+
+// A mesh whose own faces cross (a cube through the box's side, far from the text): the text
+// is fine, but the output would not be a valid solid, so nothing is written unless allowed;
+// `info` counts the same pairs.
+TEST(Emboss, ASelfIntersectingMeshIsRefusedUnlessAllowed) {
+  BoxDir box;
+  save_mesh(box.dir / "crossing.ply", test::box_with_a_cube_through_its_side());
+  const std::set<std::string> inputs = {"box.ply", "crossing.ply"};
+  auto info = run_geotext("info --json " + box.q("crossing.ply"));
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const int pairs = nlohmann::json::parse(info.out)["self_intersection_pairs"].get<int>();
+  EXPECT_GT(pairs, 0);
+  EXPECT_EQ(nlohmann::json::parse(run_geotext("info --json " + box.q("box.ply")).out)
+                ["self_intersection_pairs"],
+            0);
+
+  const std::string base = "emboss --mesh " + box.q("crossing.ply") + " --text L " + kCurve +
+                           " --size 1.2 --offset 0.1 --out " + box.q("out.ply") + " --report " +
+                           box.q("r.json");
+  auto r = run_geotext(base);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("the input mesh (crossing.ply) is not a valid solid: " +
+                       std::to_string(pairs) + " pairs of its own faces intersect"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("repair the mesh first; nothing was written (--allow-intersections"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(box.outputs(inputs).empty()) << *box.outputs(inputs).begin();
+
+  r = run_geotext(base + " --allow-intersections");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("SELF-INTERSECTING"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("warning: the input mesh (crossing.ply) is not a valid solid"),
+            std::string::npos)
+      << r.err;
+  const auto rep = read_json(box.dir / "r.json");
+  EXPECT_FALSE(rep["valid_solid"].get<bool>());
+  EXPECT_TRUE(rep["items"][0]["valid_solid"].get<bool>());
+  EXPECT_EQ(rep["mesh"]["self_intersection_pairs"], pairs);
+  EXPECT_TRUE(fs::exists(box.dir / "out.ply"));
 }
 
 }  // namespace

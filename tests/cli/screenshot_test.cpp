@@ -124,6 +124,41 @@ TEST(Screenshot, WithoutTextThereAreNoTextPixels) {
   EXPECT_EQ(text, 0);
 }
 
+// A mesh whose own faces cross (two overlapping spheres) shows the faces of the crossing in
+// the warning colour once the base check is done; one sphere alone shows none.
+TEST(Screenshot, TheBasesOwnIntersectingFacesAreRed) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  fs::path dir = test::make_temp_dir("screenshot_crossing");
+  const Mesh one = make_icosphere({.radius = 1.0, .subdivisions = 3});
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  for (double x : {-0.5, 0.5}) {
+    const int first = static_cast<int>(points.size());
+    for (auto v : one.vertices()) points.push_back(to_glm(one.point(v)) + Vec3(x, 0, 0));
+    for (auto f : one.faces()) {
+      auto c = face_corners(one, f);
+      triangles.push_back({c[0] + first, c[1] + first, c[2] + first});
+    }
+  }
+  save_mesh(dir / "two.ply", mesh_from_triangles(points, triangles));
+  save_mesh(dir / "one.ply", one);
+  auto red_pixels = [&](const std::string& mesh) {
+    const fs::path png = dir / (mesh + ".png");
+    const std::string cmd = xvfb_editor() + " --screenshot " + png.string() + " --size 320x240 " +
+                            (dir / mesh).string() + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << mesh;
+    const Image img = read_png(png);
+    int red = 0;
+    for (size_t i = 0; i < img.px.size(); i += 3)
+      red += img.px[i] > 80 && img.px[i] > 3 * img.px[i + 1] && img.px[i] > 3 * img.px[i + 2];
+    return red;
+  };
+  EXPECT_GT(red_pixels("two.ply"), 200);
+  EXPECT_EQ(red_pixels("one.ply"), 0);
+  fs::remove_all(dir);
+}
+
 TEST(Screenshot, BadSizeIsAnInputError) {
   if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
   auto r = test::run_geotext("--screenshot /tmp/x.png --size 12by4");

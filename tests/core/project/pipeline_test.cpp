@@ -7,6 +7,7 @@
 
 #include "core/base/errors.h"
 #include "core/mesh/make_shapes.h"
+#include "tests/support/crossing_boxes.h"
 
 namespace geotext {
 namespace {
@@ -200,6 +201,64 @@ TEST(Pipeline, ReportJsonHasThePapersColumns) {
   EXPECT_EQ(j["items"][0]["glyphs"][0]["self_intersection_shift"], 0.0);
   EXPECT_EQ(j["items"][0]["glyphs"][0]["collision_shift"], 0.0);
   EXPECT_TRUE(j["items"][0]["curve_points"][0].contains("distance"));
+}
+
+TEST(Pipeline, AValidTextOnASelfIntersectingMeshIsNotAValidSolid) {
+  // The text lies on the box's top, far from the cube through its side: the text's own check
+  // passes, but the output keeps the base's crossing faces.
+  auto crossing = make_pipeline_mesh(test::box_with_a_cube_through_its_side(), "crossing.ply");
+  const size_t base_pairs = crossing->base_check->result().intersecting.size();
+  ASSERT_GT(base_pairs, 0u);
+  FontCache fonts;
+  for (double d : {0.05, -0.05, 0.0}) {
+    SCOPED_TRACE("offset " + std::to_string(d));
+    PipelineResult r = run_pipeline(*crossing, {item_on_top("LO", 0.0, d)}, fonts);
+    const Report& rep = r.report;
+    EXPECT_TRUE(rep.items[0].valid_solid) << rep.items[0].invalid_reason;
+    EXPECT_EQ(rep.mesh_self_intersection_pairs, static_cast<int>(base_pairs));
+    EXPECT_FALSE(rep.valid_solid);
+    EXPECT_EQ(rep.invalid_reason.rfind("the input mesh (crossing.ply) is not a valid solid: " +
+                                           std::to_string(base_pairs) + " pairs",
+                                       0),
+              0u)
+        << rep.invalid_reason;
+    EXPECT_NE(rep.invalid_reason.find("the output keeps them"), std::string::npos);
+    EXPECT_EQ(to_json(rep)["mesh"]["self_intersection_pairs"], base_pairs);
+  }
+  // A text solid of its own holds no base face: valid, and the base is not checked for it.
+  ProjectItem alone = item_on_top("LO", 0.0, 0.05);
+  alone.text_only = true;
+  PipelineResult r = run_pipeline(*crossing, {alone}, fonts);
+  EXPECT_TRUE(r.report.valid_solid) << r.report.invalid_reason;
+  EXPECT_EQ(r.report.mesh_self_intersection_pairs, -1);
+  EXPECT_TRUE(to_json(r.report)["mesh"]["self_intersection_pairs"].is_null());
+  // Without the base check the same emboss is valid: the item's own check saw nothing.
+  PipelineOptions unchecked;
+  unchecked.check_base = false;
+  EXPECT_TRUE(run_pipeline(*crossing, {item_on_top("LO", 0.0, 0.05)}, fonts, unchecked)
+                  .report.valid_solid);
+}
+
+TEST(Pipeline, TheBaseCheckOfAValidBoxFindsNothing) {
+  FontCache fonts;
+  PipelineResult r = run_pipeline(*box_mesh(), {item_on_top("L", 0.0, 0.05)}, fonts);
+  EXPECT_EQ(r.report.mesh_self_intersection_pairs, 0);
+  EXPECT_TRUE(r.report.valid_solid);
+  EXPECT_GE(r.report.times.base_check_ms, 0.0);
+  for (const std::string& w : r.report.warnings) EXPECT_EQ(w.find("open"), std::string::npos) << w;
+}
+
+TEST(Pipeline, AnOpenMeshGivesAnOpenOutputWithAWarning) {
+  FontCache fonts;
+  ProjectItem item = item_on_top("L", 0.0, 0.05);
+  for (ProjectCurvePoint& p : item.curve) p.position.z = 0.0;
+  PipelineResult r = run_pipeline(*plane_mesh(), {item}, fonts);
+  EXPECT_TRUE(r.report.valid_solid) << r.report.invalid_reason;  // nothing intersects
+  EXPECT_FALSE(r.report.output.closed);
+  bool warned = false;
+  for (const std::string& w : r.report.warnings)
+    warned |= w.rfind("the input mesh is open, so the output is open too", 0) == 0;
+  EXPECT_TRUE(warned);
 }
 
 }  // namespace
