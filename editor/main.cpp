@@ -17,7 +17,7 @@ namespace {
 void print_usage(std::FILE* out) {
   std::fprintf(out,
                "usage: geotext [PROJECT.json | MESH]       open the editor (no argument: the bundled bunny)\n"
-               "       geotext --screenshot OUT.png [--size WxH] [PROJECT.json | MESH]\n"
+               "       geotext --screenshot OUT.png [--size WxH] [--crease DEG] [PROJECT.json | MESH]\n"
                "       geotext VERB [options]              run a command-line verb\n\nverbs:\n");
   auto verbs = geotext::cli::verb_registry();
   std::sort(verbs.begin(), verbs.end(), [](auto& a, auto& b) { return a.name < b.name; });

@@ -60,6 +60,8 @@ class EditorApp {
   void write_scene_png(const std::filesystem::path& out, int width, int height);
 
   void on_drop(const std::vector<std::string>& paths);
+  // View > Crease angle (scene_renderer.h RenderSettings), before a mesh opens: --crease.
+  void set_crease_degrees(float degrees) { render_.crease_degrees = degrees; }
   // Key presses straight from GLFW: a press and release inside one frame (fast typing,
   // xdotool) would be missed by polling key state.
   void on_key(int key, int mods) { keys_.push_back({key, mods}); }

@@ -57,7 +57,7 @@ void EditorApp::draw_ui() {
                   {{"Fonts", {".ttf", ".otf", ".ttc", ".otc"}}, {"All files", {}}},
                   "/usr/share/fonts");
   }
-  draw_status_bar({doc_, camera_, previews_, shown_, status_, status_error_});
+  draw_status_bar({doc_, camera_, previews_, shown_, status_, status_error_, mesh_.get()});
   if (show_help_) draw_help();
   draw_modals();
   if (auto chosen = browser_.draw()) handle_browser_result(*chosen);

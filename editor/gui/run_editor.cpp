@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -30,6 +31,7 @@ struct EditorArgs {
   std::optional<fs::path> input;
   std::optional<fs::path> screenshot;
   int width = 1600, height = 1000;
+  std::optional<float> crease_degrees;  // View > Crease angle
 };
 
 EditorArgs parse_args(const std::vector<std::string>& args) {
@@ -51,6 +53,14 @@ EditorArgs parse_args(const std::vector<std::string>& args) {
         throw InputError("--size must be WxH with 16..8192 pixels each, e.g. 1600x1000 (got '" +
                          v + "')");
       a.width = w, a.height = h;
+    } else if (t == "--crease") {
+      const std::string v = next("--crease");
+      char* end = nullptr;
+      const double deg = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || !(deg >= 0.0 && deg <= 180.0))
+        throw InputError("--crease must be an angle in degrees from 0 to 180 (180: every edge "
+                         "shaded smooth), e.g. 40 (got '" + v + "')");
+      a.crease_degrees = static_cast<float>(deg);
     } else if (t.rfind("--", 0) == 0) {
       throw InputError("unknown option '" + t + "'; see geotext --help");
     } else if (!a.input) {
@@ -176,6 +186,7 @@ int run_editor(const std::vector<std::string>& args) {
     EditorApp app(window, !headless);
     g_app = &app;
     glfwSetDropCallback(window, drop_callback);
+    if (a.crease_degrees) app.set_crease_degrees(*a.crease_degrees);
     if (headless) {
       app.open_now(*a.input);
       app.settle();

@@ -123,6 +123,12 @@ void draw_status_bar(const StatusBarScene& scene) {
   ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing;
   ImGui::Begin("##status", nullptr, flags);
+  if (scene.mesh) {  // the model's size, in the unit every length of the panel is shown in
+    const Vec3 size = scene.mesh->geometry.bbox.extent();
+    ImGui::Text("model %.4g x %.4g x %.4g %s |", size.x, size.y, size.z,
+                unit_symbol(scene.doc.project().unit).c_str());
+    ImGui::SameLine();
+  }
   double curve_ms = 0, layout_ms = 0;
   for (const auto& p : scene.previews) curve_ms += p->curve_ms(), layout_ms += p->shape_ms + p->layout_ms;
   ImGui::Text("curve %.1f ms | layout %.1f ms", curve_ms, layout_ms);

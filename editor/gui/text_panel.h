@@ -54,6 +54,7 @@ struct StatusBarScene {
   const editor::ShownBuild& shown;
   const std::string& status;  // the last message
   bool status_error = false;
+  const PipelineMesh* mesh = nullptr;  // its size in the project's unit; null: nothing open
 };
 // The bar along the window's bottom: stage times, warnings, validity, the last message.
 void draw_status_bar(const StatusBarScene& scene);

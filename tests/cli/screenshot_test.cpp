@@ -159,11 +159,118 @@ TEST(Screenshot, TheBasesOwnIntersectingFacesAreRed) {
   fs::remove_all(dir);
 }
 
+int luminance(const Image& img, int x, int y) {
+  const unsigned char* p = &img.px[3 * (static_cast<size_t>(y) * img.w + x)];
+  return (p[0] * 299 + p[1] * 587 + p[2] * 114) / 1000;
+}
+
+// Pixels of the model at least two pixels away from the background (the silhouette's
+// anti-aliased blend left out), by the background colour of the top-left corner.
+std::vector<bool> model_interior(const Image& img) {
+  const int bg = luminance(img, 0, 0);
+  std::vector<bool> model(img.px.size() / 3);
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 0; x < img.w; ++x) model[y * img.w + x] = std::abs(luminance(img, x, y) - bg) > 4;
+  std::vector<bool> inner(model.size(), false);
+  for (int y = 2; y < img.h - 2; ++y)
+    for (int x = 2; x < img.w - 2; ++x) {
+      bool all = true;
+      for (int dy = -2; dy <= 2 && all; ++dy)
+        for (int dx = -2; dx <= 2 && all; ++dx) all = model[(y + dy) * img.w + x + dx];
+      inner[y * img.w + x] = all;
+    }
+  return inner;
+}
+
+// The crease angle decides how the box's 90-degree edges shade: at the default 40 degrees
+// each side is flat and its edges are steps; at 180 (every edge smooth, as the viewer shaded
+// before crease normals) the normals are averaged across the edges and the shading runs on
+// across them. The edges are where the sharp image steps; the same pixels of the round
+// image, from the same view, are compared across them.
+TEST(Screenshot, ABoxsEdgesShadeSharpAtTheCreaseAngleAndRoundWithout) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  fs::path dir = test::make_temp_dir("screenshot_crease");
+  save_mesh(dir / "box.ply", make_box({.size = {1, 1, 1}, .subdivisions = 4}));
+  auto shot = [&](const std::string& crease) {
+    const fs::path png = dir / ("crease" + crease + ".png");
+    const std::string cmd = xvfb_editor() + " --screenshot " + png.string() +
+                            " --size 320x240 --crease " + crease + " " +
+                            (dir / "box.ply").string() + " > /dev/null 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << crease;
+    return read_png(png);
+  };
+  const Image sharp = shot("40"), round = shot("180");
+  ASSERT_EQ(sharp.w, 320);
+  ASSERT_EQ(round.w, 320);
+  const std::vector<bool> inner = model_interior(sharp);
+  const int w = sharp.w;
+  double across_sharp = 0, across_round = 0;
+  int edges = 0;
+  for (int y = 0; y < sharp.h; ++y)
+    for (int x = 3; x + 3 < w; ++x) {
+      if (!inner[y * w + x - 3] || !inner[y * w + x + 3]) continue;
+      if (std::abs(luminance(sharp, x + 1, y) - luminance(sharp, x, y)) < 12) continue;
+      ++edges;
+      across_sharp += std::abs(luminance(sharp, x + 3, y) - luminance(sharp, x - 2, y));
+      across_round += std::abs(luminance(round, x + 3, y) - luminance(round, x - 2, y));
+    }
+  ASSERT_GT(edges, 50) << "no edge between two sides of the box found";
+  across_sharp /= edges;
+  across_round /= edges;
+  EXPECT_GT(across_sharp, 15) << "the box's edges are not shaded sharp";
+  EXPECT_LT(across_round, across_sharp / 3)
+      << "without creases the shading should run on across the edges: " << across_round
+      << " vs " << across_sharp << " levels";
+  fs::remove_all(dir);
+}
+
+// The view is drawn with 4x multisampling: along the slanted silhouette of a plate most
+// pixels are blends of the plate and the background, not one or the other.
+TEST(Screenshot, TheSilhouetteIsAntiAliased) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  fs::path dir = test::make_temp_dir("screenshot_aa");
+  save_mesh(dir / "plate.ply", make_box({.size = {2, 2, 0.05}, .subdivisions = 2}));
+  const fs::path png = dir / "plate.png";
+  const std::string cmd = xvfb_editor() + " --screenshot " + png.string() + " --size 320x240 " +
+                          (dir / "plate.ply").string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const Image img = read_png(png);
+  ASSERT_EQ(img.w, 320);
+  const int bg = luminance(img, 0, 0);
+  const std::vector<bool> inner = model_interior(img);
+  // Each row's first pixel that is not background, against the plate two pixels further in.
+  int edges = 0, blended = 0;
+  for (int y = 0; y < img.h; ++y)
+    for (int x = 1; x + 3 < img.w; ++x) {
+      if (std::abs(luminance(img, x, y) - bg) <= 4) continue;
+      if (inner[y * img.w + x + 2]) {
+        const int plate = luminance(img, x + 2, y), l = luminance(img, x, y);
+        if (std::abs(plate - bg) > 40) {
+          ++edges;
+          const double t = double(l - bg) / (plate - bg);  // 0 background .. 1 plate
+          blended += t > 0.1 && t < 0.9;
+        }
+      }
+      break;
+    }
+  ASSERT_GT(edges, 40) << "no silhouette found";
+  EXPECT_GT(blended, edges / 4) << blended << " of " << edges << " silhouette pixels blended";
+  fs::remove_all(dir);
+}
+
 TEST(Screenshot, BadSizeIsAnInputError) {
   if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
   auto r = test::run_geotext("--screenshot /tmp/x.png --size 12by4");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+  for (const char* bad : {"200", "-1", "forty", ""}) {
+    r = test::run_geotext(std::string("--screenshot /tmp/x.png --crease '") + bad + "'");
+    EXPECT_EQ(r.exit_code, 1) << bad;
+    EXPECT_NE(r.err.find("--crease must be an angle in degrees from 0 to 180"), std::string::npos)
+        << r.err;
+  }
 }
 
 // A CLI-only build says what it is instead of failing obscurely.
