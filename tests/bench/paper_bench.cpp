@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -43,6 +44,7 @@ struct Args {
   bool quick = false;
   std::vector<std::string> only;
   std::string command = "build/bench/paper_bench", commit = "unknown";
+  std::optional<std::string> note;  // --note: printed above the tables (a run not for the record)
   fs::path from_json;        // regenerate the documents from a saved results.json
   std::string worker_model;  // internal: run one model and write worker_out
   fs::path worker_out;
@@ -51,6 +53,7 @@ struct Args {
 const char* kHelp =
     "usage: paper_bench [--out DIR] [--doc FILE | --no-doc] [--runs N] [--baseline-runs N]\n"
     "                   [--quick] [--only MODEL,MODEL] [--command TEXT] [--commit SHA]\n"
+    "                   [--note TEXT] [--from-json FILE]\n"
     "Runs the paper comparison: GeoText on the paper's setups, the CGAL Boolean\n"
     "baseline and the far-component scaling series; writes DIR/results.json, results.md and\n"
     "scaling.gp (run gnuplot on it for scaling.png) and splices its sections into FILE.\n"
@@ -62,6 +65,8 @@ const char* kHelp =
     "  --quick              small models only (a smoke run of the harness)\n"
     "  --only LIST          run only these models (names as in results.json)\n"
     "  --command, --commit  recorded in the results as the command and commit that made them\n"
+    "  --note TEXT          recorded and printed above the tables (\"\" removes a saved one):\n"
+    "                       scripts/run_benchmarks.sh marks a run on a busy machine with it\n"
     "  --from-json FILE     run nothing: rewrite the documents from a saved results.json\n";
 
 int to_int(const std::string& flag, const std::string& v) {
@@ -96,6 +101,7 @@ Args parse(int argc, char** argv) {
       for (std::string n; std::getline(ss, n, ',');) a.only.push_back(n);
     } else if (f == "--command") a.command = value();
     else if (f == "--commit") a.commit = value();
+    else if (f == "--note") a.note = value();
     else if (f == "--from-json") a.from_json = value();
     else if (f == "--worker") a.worker_model = value();
     else if (f == "--worker-out") a.worker_out = value();
@@ -192,6 +198,10 @@ json run_in_child(const Args& a, const ModelSpec& spec, const fs::path& dir) {
 
 void write_documents(const Args& a, json& results) {
   add_fits_and_targets(results);
+  if (a.note) {
+    if (a.note->empty()) results.erase("note");
+    else results["note"] = *a.note;
+  }
   write_atomic(a.out / "results.json", results.dump(1) + "\n");
   const ReportText text =
       make_report(results, (a.out / "scaling.png").string(), "benchmarks/scaling.png");
