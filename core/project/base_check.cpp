@@ -48,6 +48,7 @@ void BaseCheckTask::start() {
                 lower_this_threads_priority();
                 const auto t0 = Clock::now();
                 BaseCheck check;
+                check.topology = check_topology(triangles_, static_cast<int>(positions_.size()));
                 check.intersecting = find_intersections(positions_, triangles_, 0, &cancel_);
                 check.ms = ms_since(t0);
                 return check;

@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/mesh/check_topology.h"
 #include "core/mesh/mesh.h"
 
 namespace geotext {
@@ -22,6 +23,9 @@ namespace geotext {
 struct BaseCheck {
   // Intersecting face pairs (i, j), i <= j, sorted; (i, i): face i is degenerate.
   std::vector<std::pair<int, int>> intersecting;
+  // Closed, manifold, boundary edges, pieces: what the output check starts from, so that it
+  // only looks at what the patch changes (check_output_local).
+  TopologyCheck topology;
   double ms = 0.0;  // how long the check took
 };
 

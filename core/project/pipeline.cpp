@@ -394,7 +394,14 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   if (options.build_output && options.check_output) {
     checkpoint(options, PipelineStage::Check);
     auto t0 = Clock::now();
-    report.output = check_output(pm.mesh, result.output);
+    // With the base's figures known, only what the patch changed is looked at.
+    std::optional<OutputCheck> local;
+    if (check_base)
+      local = check_output_local(pm.mesh, pm.base_check->result().topology, result.patch);
+    const bool base_known = check_base || (pm.base_check && pm.base_check->ready());
+    report.output = local        ? *local
+                    : base_known ? check_output(pm.base_check->result().topology, result.output)
+                                 : check_output(pm.mesh, result.output);
     report.times.check_ms = ms_since(t0);
     if (report.output.input_closed && report.output.input_manifold &&
         !(report.output.closed && report.output.manifold && report.output.oriented))
