@@ -303,21 +303,23 @@ std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string fi
   auto check = std::make_unique<BaseCheckTask>(mesh);
   MeshGeometry geom = make_mesh_geometry(mesh);
   SurfaceQuery query(mesh);
-  return std::make_shared<PipelineMesh>(PipelineMesh{std::move(mesh), std::move(geom),
-                                                     std::move(query), std::move(file),
-                                                     std::move(load), 0.0, std::move(check)});
+  // In place: an OpenMesh mesh has no move constructor, so every "move" of one is a copy of
+  // all its arrays, and a temporary PipelineMesh would cost a second.
+  return std::make_shared<PipelineMesh>(std::move(mesh), std::move(geom), std::move(query),
+                                        std::move(file), std::move(load), 0.0, std::move(check));
 }
 
-std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path) {
+std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path,
+                                                       bool start_base_check) {
   const auto t0 = Clock::now();
   LoadedMesh loaded = load_mesh(path);
   auto check = std::make_unique<BaseCheckTask>(loaded.mesh);
-  check->start();
+  if (start_base_check) check->start();
   MeshGeometry geom = make_mesh_geometry(loaded.mesh);
   SurfaceQuery query(loaded.mesh);
-  auto pm = std::make_shared<PipelineMesh>(PipelineMesh{
-      std::move(loaded.mesh), std::move(geom), std::move(query), path.string(),
-      std::move(loaded.report), 0.0, std::move(check)});
+  auto pm = std::make_shared<PipelineMesh>(std::move(loaded.mesh), std::move(geom),
+                                           std::move(query), path.string(),
+                                           std::move(loaded.report), 0.0, std::move(check));
   pm->load_ms = ms_since(t0);
   return pm;
 }

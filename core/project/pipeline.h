@@ -49,9 +49,11 @@ struct PipelineMesh {
 // started (run_pipeline or the caller starts it).
 std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string file = "",
                                                        LoadReport load = {});
-// load_mesh(path) and the caches, timed in load_ms; the base check starts as soon as the mesh
-// is read, beside the caches. Throws IoError as load_mesh does.
-std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path);
+// load_mesh(path) and the caches, timed in load_ms. With `start_base_check` (what builds
+// need) the base check starts as soon as the mesh is read, beside the caches; a caller that
+// only lays text out leaves it unstarted. Throws IoError as load_mesh does.
+std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path,
+                                                       bool start_base_check = true);
 
 // Loaded fonts by spec ("" = the default font), so repeated runs do not reopen files.
 // Thread-safe.

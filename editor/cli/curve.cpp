@@ -30,7 +30,7 @@ int run_curve(Args& args) {
   ProjectItem item;
   item.closed = closed;
   item.curve = given;
-  const auto pm = load_pipeline_mesh(mesh_path);
+  const auto pm = load_pipeline_mesh(mesh_path, /*start_base_check=*/false);
   const MeshGeometry& geom = pm->geometry;
   SnapOptions snap_opt;
   snap_opt.point_name = [](size_t i) { return "--points point " + std::to_string(i + 1); };

@@ -69,7 +69,7 @@ int run_layout(Args& args) {
     throw InputError("--curve needs at least 2 points \"X,Y,Z;X,Y,Z\", got " + std::to_string(given.size()));
   item.curve = given;
 
-  const auto pm = load_pipeline_mesh(mesh_path);
+  const auto pm = load_pipeline_mesh(mesh_path, /*start_base_check=*/false);
   const MeshGeometry& geom = pm->geometry;
 
   FrontOptions front_opt;
