@@ -48,6 +48,12 @@ const std::vector<std::string>& mesh_extensions() {
 }
 
 LoadedMesh load_mesh(const std::filesystem::path& path) {
+  LoadedMesh out;
+  out.report = load_mesh(path, out.mesh);
+  return out;
+}
+
+LoadReport load_mesh(const std::filesystem::path& path, Mesh& out) {
   const std::string source = path.string();
   const std::string ext = lower(path.extension().string());
   const auto& known = mesh_extensions();
@@ -65,7 +71,7 @@ LoadedMesh load_mesh(const std::filesystem::path& path) {
   else if (ext == ".stl") soup = read_stl(bytes, source);
   else if (ext == ".off") soup = read_off(bytes, source);
   else soup = read_gltf(path, bytes, ext == ".glb", source);
-  return mesh_from_soup(soup, source);
+  return mesh_from_soup(soup, source, out);
 }
 
 }  // namespace geotext

@@ -36,6 +36,8 @@ struct LoadedMesh {
 // the line number for text formats) for a missing, unreadable, empty, truncated or
 // malformed file, an out-of-range index, a non-finite coordinate, or no faces at all.
 LoadedMesh load_mesh(const std::filesystem::path& path);
+// The same, read straight into `out` (cleared first; see mesh_from_soup).
+LoadReport load_mesh(const std::filesystem::path& path, Mesh& out);
 
 // The extensions load_mesh and save_mesh understand, with the dot, lower case.
 const std::vector<std::string>& mesh_extensions();

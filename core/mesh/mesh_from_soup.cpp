@@ -137,7 +137,14 @@ struct MuteOpenMesh {
 
 LoadedMesh mesh_from_soup(const PolygonSoup& soup, const std::string& source) {
   LoadedMesh out;
-  LoadReport& r = out.report;
+  out.report = mesh_from_soup(soup, source, out.mesh);
+  return out;
+}
+
+LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Mesh& mesh) {
+  mesh.clear();
+  mesh.garbage_collection();
+  LoadReport r;
   r.warnings = soup.warnings;
   const long long nv = static_cast<long long>(soup.points.size());
   for (long long i = 0; i < nv; ++i) {
@@ -250,7 +257,6 @@ LoadedMesh mesh_from_soup(const PolygonSoup& soup, const std::string& source) {
     r.warnings.push_back(std::to_string(r.non_manifold_edges) +
                          " edges are shared by more than two faces (non-manifold)");
 
-  Mesh& mesh = out.mesh;
   mesh.reserve(points.size(), points.size() + tris.size(), tris.size());
   for (const Vec3& p : points) mesh.add_vertex(to_om(p));
   {
@@ -276,7 +282,7 @@ LoadedMesh mesh_from_soup(const PolygonSoup& soup, const std::string& source) {
   if (mesh.n_faces() == 0)
     throw IoError(source + ": no usable faces (" + std::to_string(r.degenerate_faces) +
                   " degenerate, " + std::to_string(r.dropped_faces) + " non-manifold)");
-  return out;
+  return r;
 }
 
 }  // namespace geotext

@@ -14,5 +14,8 @@ namespace geotext {
 // `source` names the file in error messages. Throws IoError for an index out of range, a
 // non-finite coordinate, or when no face survives.
 LoadedMesh mesh_from_soup(const PolygonSoup& soup, const std::string& source);
+// The same, built straight into `out` (cleared first): OpenMesh meshes have no move
+// constructor, so a caller keeping the mesh in a field saves a whole-mesh copy this way.
+LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Mesh& out);
 
 }  // namespace geotext

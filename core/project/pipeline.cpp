@@ -298,28 +298,42 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
 
 }  // namespace
 
+namespace {
+
+std::unique_ptr<BaseCheckTask> base_check_of(const Mesh& mesh, bool start) {
+  auto task = std::make_unique<BaseCheckTask>(mesh);
+  if (start) task->start();
+  return task;
+}
+
+}  // namespace
+
+// Members are initialised in their order: the mesh first (read in place), then the check
+// that copies it, then the caches it runs beside.
+PipelineMesh::PipelineMesh(const std::filesystem::path& path, bool start_base_check)
+    : load(load_mesh(path, mesh)),
+      file(path.string()),
+      base_check(base_check_of(mesh, start_base_check)),
+      geometry(make_mesh_geometry(mesh)),
+      query(mesh) {}
+
+PipelineMesh::PipelineMesh(const Mesh& m, std::string f, LoadReport l)
+    : mesh(m),  // the one copy: OpenMesh meshes have no move constructor
+      load(std::move(l)),
+      file(std::move(f)),
+      base_check(base_check_of(mesh, false)),
+      geometry(make_mesh_geometry(mesh)),
+      query(mesh) {}
+
 std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string file,
                                                        LoadReport load) {
-  auto check = std::make_unique<BaseCheckTask>(mesh);
-  MeshGeometry geom = make_mesh_geometry(mesh);
-  SurfaceQuery query(mesh);
-  // In place: an OpenMesh mesh has no move constructor, so every "move" of one is a copy of
-  // all its arrays, and a temporary PipelineMesh would cost a second.
-  return std::make_shared<PipelineMesh>(std::move(mesh), std::move(geom), std::move(query),
-                                        std::move(file), std::move(load), 0.0, std::move(check));
+  return std::make_shared<PipelineMesh>(mesh, std::move(file), std::move(load));
 }
 
 std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path,
                                                        bool start_base_check) {
   const auto t0 = Clock::now();
-  LoadedMesh loaded = load_mesh(path);
-  auto check = std::make_unique<BaseCheckTask>(loaded.mesh);
-  if (start_base_check) check->start();
-  MeshGeometry geom = make_mesh_geometry(loaded.mesh);
-  SurfaceQuery query(loaded.mesh);
-  auto pm = std::make_shared<PipelineMesh>(std::move(loaded.mesh), std::move(geom),
-                                           std::move(query), path.string(),
-                                           std::move(loaded.report), 0.0, std::move(check));
+  auto pm = std::make_shared<PipelineMesh>(path, start_base_check);
   pm->load_ms = ms_since(t0);
   return pm;
 }

@@ -36,14 +36,21 @@ namespace geotext {
 // Everything the pipeline needs per mesh, built once per mesh load (O(mesh)); read-only and
 // shareable across threads afterwards.
 struct PipelineMesh {
+  // Reads `path` straight into `mesh` (OpenMesh meshes cannot be moved, only copied) and
+  // builds the caches; with `start_base_check` the base check starts as soon as the mesh is
+  // read, beside the caches. Throws IoError as load_mesh does.
+  PipelineMesh(const std::filesystem::path& path, bool start_base_check);
+  // The caches for a copy of `mesh`; the base check is not started.
+  PipelineMesh(const Mesh& mesh, std::string file, LoadReport load);
+
   Mesh mesh;              // the base mesh; never modified
+  LoadReport load;        // what the loader repaired or dropped (empty if generated)
+  std::string file;       // where it came from, for the report ("" if generated)
+  // The base's own self-intersections and topology, checked once (core/project/base_check.h).
+  std::unique_ptr<BaseCheckTask> base_check;
   MeshGeometry geometry;  // core/geodesic cache
   SurfaceQuery query;     // closest-point snapping and picking
-  std::string file;       // where it came from, for the report ("" if generated)
-  LoadReport load;        // what the loader repaired or dropped (empty if generated)
   double load_ms = 0.0;   // reading the file and building these caches (load_pipeline_mesh)
-  // The base's own self-intersections, checked once (core/project/base_check.h).
-  std::unique_ptr<BaseCheckTask> base_check = nullptr;
 };
 // Builds the caches for `mesh` (garbage-collected, triangles only); the base check is not
 // started (run_pipeline or the caller starts it).
