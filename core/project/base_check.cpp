@@ -1,12 +1,6 @@
 // The base mesh's own exact self-intersection check (see the header).
 #include "core/project/base_check.h"
 
-#ifdef __linux__
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-#endif
-
 #include <algorithm>
 #include <filesystem>
 #include <unordered_set>
@@ -17,18 +11,6 @@
 #include "core/patch/find_intersections.h"
 
 namespace geotext {
-namespace {
-
-// The check runs beside loading (the geometry caches, Embree's BVH on every core) and the
-// first build, and only has to be done when that build is: it yields to them.
-void lower_this_threads_priority() {
-#ifdef __linux__
-  // On Linux a nice value belongs to the thread (setpriority(2), NOTES).
-  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
-#endif
-}
-
-}  // namespace
 
 BaseCheckTask::BaseCheckTask(const Mesh& mesh) {
   positions_.reserve(mesh.n_vertices());
@@ -45,7 +27,6 @@ BaseCheckTask::~BaseCheckTask() {
 void BaseCheckTask::start() {
   std::call_once(started_, [this] {
     future_ = std::async(std::launch::async, [this] {
-                lower_this_threads_priority();
                 const auto t0 = Clock::now();
                 BaseCheck check;
                 check.topology = check_topology(triangles_, static_cast<int>(positions_.size()));
