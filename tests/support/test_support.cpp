@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <mutex>
 #include <sstream>
+#include <vector>
 #include <unistd.h>
 
 namespace geotext::test {
@@ -26,12 +28,32 @@ std::filesystem::path test_meshes_dir() {
   return std::filesystem::is_directory(p, ec) ? p : std::filesystem::path();
 }
 
+namespace {
+
+// Every folder make_temp_dir made, removed when the test program exits (a test that fails
+// half way leaves nothing behind either).
+struct TempDirs {
+  std::mutex mutex;
+  std::vector<std::filesystem::path> dirs;
+  ~TempDirs() {
+    for (const auto& d : dirs) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+};
+
+}  // namespace
+
 std::filesystem::path make_temp_dir(const std::string& tag) {
   static std::atomic<int> counter{0};
+  static TempDirs made;
   auto dir = std::filesystem::temp_directory_path() /
              ("geotext_" + tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  std::lock_guard<std::mutex> lock(made.mutex);
+  made.dirs.push_back(dir);
   return dir;
 }
 

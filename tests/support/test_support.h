@@ -15,7 +15,8 @@ std::filesystem::path test_meshes_location();
 // test_meshes_location() when it is a folder; an empty path otherwise (tests then GTEST_SKIP,
 // naming test_meshes_location()).
 std::filesystem::path test_meshes_dir();
-// A fresh empty directory under the system temp dir, unique per call.
+// A fresh empty directory under the system temp dir, unique per call; removed with all it
+// holds when the test program exits.
 std::filesystem::path make_temp_dir(const std::string& tag);
 
 struct CommandResult {
