@@ -34,11 +34,12 @@ void BaseCheckTask::start() {
                 check.ms = ms_since(t0);
                 return check;
               }).share();
+    has_future_.store(true, std::memory_order_release);
   });
 }
 
 bool BaseCheckTask::ready() const {
-  return future_.valid() &&
+  return has_future_.load(std::memory_order_acquire) && future_.valid() &&
          future_.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
 }
 

@@ -47,7 +47,8 @@ class BaseCheckTask {
   std::vector<std::array<int, 3>> triangles_;
   std::atomic<bool> cancel_{false};
   std::once_flag started_;
-  std::shared_future<BaseCheck> future_;
+  std::shared_future<BaseCheck> future_;  // written once, inside started_
+  std::atomic<bool> has_future_{false};   // future_ is written: ready() may read it
 };
 
 // The base's pairs that stay in an output replacing the faces `replaced` (neither face
