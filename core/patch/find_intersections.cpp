@@ -10,6 +10,7 @@
 #include <CGAL/intersections.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/base/errors.h"
 
@@ -26,6 +27,60 @@ struct Soup {
   const std::vector<std::array<int, 3>>* triangles;
   const Point& at(int t, int k) const { return points[(*triangles)[t][k]]; }
 };
+
+// Wedges at v, from v-a1 to v-a2 and from v-b1 to v-b2, each narrower than a half-turn, in a
+// plane whose 2D orientation of (v, p, q) is `turn(p, q)`: they overlap beyond v exactly when
+// one holds a side of the other (arcs shorter than half a circle overlap exactly when one
+// holds an end of the other).
+template <class Turn>
+bool wedges_overlap(const Turn& turn, const Point& a1, const Point& a2, const Point& b1,
+                    const Point& b2) {
+  auto inside = [&turn](const Point& p, const Point& q, const Point& d) {
+    const auto whole = turn(p, q), from_p = turn(p, d), to_q = turn(d, q);
+    return (from_p == whole || from_p == CGAL::COLLINEAR) && (to_q == whole || to_q == CGAL::COLLINEAR);
+  };
+  return inside(a1, a2, b1) || inside(a1, a2, b2) || inside(b1, b2, a1) || inside(b1, b2, a2);
+}
+
+// The points as seen along the axis in which the triangle (p, q, r) is widest: dropping that
+// coordinate is exact, and so are the 2D orientations of what is left.
+struct Projection {
+  int drop;
+  Projection(const Point& p, const Point& q, const Point& r) {
+    const double ux = q.x() - p.x(), uy = q.y() - p.y(), uz = q.z() - p.z();
+    const double wx = r.x() - p.x(), wy = r.y() - p.y(), wz = r.z() - p.z();
+    const double nx = std::abs(uy * wz - uz * wy), ny = std::abs(uz * wx - ux * wz),
+                 nz = std::abs(ux * wy - uy * wx);
+    drop = nx >= ny && nx >= nz ? 0 : ny >= nz ? 1 : 2;
+  }
+  K::Point_2 operator()(const Point& p) const {
+    return drop == 0 ? K::Point_2(p.y(), p.z()) : drop == 1 ? K::Point_2(p.z(), p.x())
+                                                            : K::Point_2(p.x(), p.y());
+  }
+  CGAL::Orientation turn(const Point& p, const Point& q, const Point& r) const {
+    return CGAL::orientation((*this)(p), (*this)(q), (*this)(r));
+  }
+};
+
+// Cheap exact answers for triangles sharing a corner or an edge, before any 3D test. When the
+// projection along one axis keeps both triangles non-degenerate, it is one-to-one on each, so
+// a point other than the shared ones in both triangles would show as an overlap of the two
+// projections beyond what they share: no overlap there means none in space. Most neighbours
+// on a smooth or flat surface are settled so, on filtered 2D orientations, even where every 3D
+// orientation is zero (flat CAD faces, split meshes) and CGAL's filters would fall back to
+// exact arithmetic.
+bool apart_in_projection_at_corner(const Point& v, const Point& a1, const Point& a2,
+                                   const Point& b1, const Point& b2) {
+  const Projection pr(v, a1, a2);
+  if (pr.turn(v, a1, a2) == CGAL::COLLINEAR || pr.turn(v, b1, b2) == CGAL::COLLINEAR) return false;
+  auto turn = [&](const Point& p, const Point& q) { return pr.turn(v, p, q); };
+  return !wedges_overlap(turn, a1, a2, b1, b2);
+}
+bool apart_in_projection_at_edge(const Point& p, const Point& q, const Point& r, const Point& s) {
+  const Projection pr(p, q, r);
+  const auto side_r = pr.turn(p, q, r), side_s = pr.turn(p, q, s);
+  return side_r != CGAL::COLLINEAR && side_s != CGAL::COLLINEAR && side_r != side_s;
+}
 
 // True when triangles a and b (non-degenerate) intersect beyond the corners they share.
 bool pair_intersects(const Soup& soup, int a, int b) {
@@ -51,7 +106,25 @@ bool pair_intersects(const Soup& soup, int a, int b) {
     const Point* s = nullptr;
     for (int j = 0; j < 3; ++j)
       if (tb[j] != ta[shared_a[0]] && tb[j] != ta[shared_a[1]]) s = &soup.at(b, j);
+    if (apart_in_projection_at_edge(p, q, r, *s)) return false;
     return CGAL::coplanar(p, q, r, *s) && CGAL::coplanar_orientation(p, q, r, *s) == CGAL::POSITIVE;
+  }
+  if (shared == 1) {
+    const Point& v = soup.at(a, ia);
+    const Point &a1 = soup.at(a, (ia + 1) % 3), &a2 = soup.at(a, (ia + 2) % 3);
+    const Point &b1 = soup.at(b, (ib + 1) % 3), &b2 = soup.at(b, (ib + 2) % 3);
+    if (apart_in_projection_at_corner(v, a1, a2, b1, b2)) return false;
+    // One plane through v with the other triangle's two free corners strictly on one side:
+    // the triangles meet at v alone.
+    const auto o1 = CGAL::orientation(v, a1, a2, b1), o2 = CGAL::orientation(v, a1, a2, b2);
+    if (o1 == o2 && o1 != CGAL::COPLANAR) return false;
+    if (o1 == CGAL::COPLANAR && o2 == CGAL::COPLANAR) {
+      // Coplanar: each triangle is its wedge at v near v and lies inside it.
+      auto turn = [&v](const Point& p, const Point& q) { return CGAL::coplanar_orientation(v, p, q); };
+      return wedges_overlap(turn, a1, a2, b1, b2);
+    }
+    const auto o3 = CGAL::orientation(v, b1, b2, a1), o4 = CGAL::orientation(v, b1, b2, a2);
+    if (o3 == o4 && o3 != CGAL::COPLANAR) return false;
   }
   const K::Triangle_3 A(soup.at(a, 0), soup.at(a, 1), soup.at(a, 2));
   const K::Triangle_3 B(soup.at(b, 0), soup.at(b, 1), soup.at(b, 2));

@@ -5,7 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/intersections.h>
+
 #include <cmath>
+#include <random>
 
 #include "core/patch/check_patch.h"
 
@@ -128,6 +132,68 @@ TEST(FindIntersections, MeshEntryPointOnTwoTetrahedra) {
   EXPECT_TRUE(find_self_intersections(m).empty());
   for (int k = 4; k < 8; ++k) m.set_point(v[k], m.point(v[k]) - Mesh::Point(4.8, -0.1, -0.1));
   EXPECT_FALSE(find_self_intersections(m).empty());
+}
+
+
+// Pairs sharing one corner, on a small integer grid so that many are exactly coplanar, touch
+// along a side or fold over one another: each answer is compared with CGAL's own exact
+// do_intersect of one triangle with the other's side opposite the shared corner (how
+// CGAL::Polygon_mesh_processing judges shared-vertex pairs), whatever shortcut the check takes.
+TEST(FindIntersections, SharedCornerPairsAgreeWithCgalOnAGrid) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> c(-2, 2);
+  int checked = 0, coplanar = 0, hits = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const bool flat = trial % 2 == 0;  // every point in z = 0
+    std::vector<Vec3> pos(5);
+    for (auto& p : pos) p = Vec3(c(rng), c(rng), flat ? 0 : c(rng));
+    pos[0] = Vec3(0, 0, 0);
+    auto pt = [&](int i) { return K::Point_3(pos[i].x, pos[i].y, pos[i].z); };
+    if (CGAL::collinear(pt(0), pt(1), pt(2)) || CGAL::collinear(pt(0), pt(3), pt(4))) continue;
+    bool distinct = true;
+    for (int i = 1; i < 5; ++i)
+      for (int j = i + 1; j < 5; ++j) distinct = distinct && pos[i] != pos[j];
+    if (!distinct) continue;  // a second shared position would be a touch by coordinates
+    const K::Triangle_3 A(pt(0), pt(1), pt(2)), B(pt(0), pt(3), pt(4));
+    const bool expected = CGAL::do_intersect(A, K::Segment_3(pt(3), pt(4))) ||
+                          CGAL::do_intersect(B, K::Segment_3(pt(1), pt(2)));
+    const bool found = !find_intersections(pos, Tris{{0, 1, 2}, {0, 3, 4}}).empty();
+    ASSERT_EQ(found, expected) << "trial " << trial;
+    ++checked;
+    coplanar += flat;
+    hits += expected;
+  }
+  EXPECT_GT(checked, 10000);
+  EXPECT_GT(coplanar, 5000);
+  EXPECT_GT(hits, 1000);
+  EXPECT_LT(hits, checked - 1000);
+}
+
+// The same for pairs sharing an edge p-q, against CGAL's rule for them (they overlap beyond
+// the edge exactly when coplanar with the free corners on the same side).
+TEST(FindIntersections, SharedEdgePairsAgreeWithCgalOnAGrid) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> c(-2, 2);
+  int checked = 0, hits = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const bool flat = trial % 2 == 0;
+    std::vector<Vec3> pos(4);
+    for (auto& p : pos) p = Vec3(c(rng), c(rng), flat ? 0 : c(rng));
+    auto pt = [&](int i) { return K::Point_3(pos[i].x, pos[i].y, pos[i].z); };
+    if (CGAL::collinear(pt(0), pt(1), pt(2)) || CGAL::collinear(pt(0), pt(1), pt(3)) || pos[2] == pos[3])
+      continue;
+    const bool expected = CGAL::coplanar(pt(0), pt(1), pt(2), pt(3)) &&
+                          CGAL::coplanar_orientation(pt(0), pt(1), pt(2), pt(3)) == CGAL::POSITIVE;
+    const bool found = !find_intersections(pos, Tris{{0, 1, 2}, {1, 0, 3}}).empty();
+    ASSERT_EQ(found, expected) << "trial " << trial;
+    ++checked;
+    hits += expected;
+  }
+  EXPECT_GT(checked, 10000);
+  EXPECT_GT(hits, 1000);
+  EXPECT_LT(hits, checked - 1000);
 }
 
 }  // namespace
