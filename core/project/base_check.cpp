@@ -1,7 +1,6 @@
 // The base mesh's own exact self-intersection check (see the header).
 #include "core/project/base_check.h"
 
-#include <algorithm>
 #include <filesystem>
 #include <unordered_set>
 
@@ -12,7 +11,9 @@
 
 namespace geotext {
 
-BaseCheckTask::BaseCheckTask(const Mesh& mesh) {
+// The topology is read off the halfedges here, in one pass without a sort (the triangle-list
+// check would sort every edge again on the check's thread); only the pair test needs a copy.
+BaseCheckTask::BaseCheckTask(const Mesh& mesh) : topology_(check_topology(mesh)) {
   positions_.reserve(mesh.n_vertices());
   for (auto v : mesh.vertices()) positions_.push_back(to_glm(mesh.point(v)));
   triangles_.reserve(mesh.n_faces());
@@ -29,7 +30,7 @@ void BaseCheckTask::start() {
     future_ = std::async(std::launch::async, [this] {
                 const auto t0 = Clock::now();
                 BaseCheck check;
-                check.topology = check_topology(triangles_, static_cast<int>(positions_.size()));
+                check.topology = topology_;
                 check.intersecting = find_intersections(positions_, triangles_, 0, &cancel_);
                 check.ms = ms_since(t0);
                 return check;

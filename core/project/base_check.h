@@ -43,6 +43,7 @@ class BaseCheckTask {
   const BaseCheck& result();  // the check (started here when it was not); waits for it
 
  private:
+  TopologyCheck topology_;
   std::vector<Vec3> positions_;
   std::vector<std::array<int, 3>> triangles_;
   std::atomic<bool> cancel_{false};
