@@ -7,8 +7,8 @@
 
 #include <OpenMesh/Core/System/omstream.hh>
 
-#include "core/base/edge_key.h"
 #include "core/base/errors.h"
+#include "core/mesh/build_connectivity.h"
 #include "core/mesh/triangulate_polygon.h"
 
 namespace geotext {
@@ -51,38 +51,44 @@ void note(LoadReport& r, size_t& listed, std::string text) {
 // Orients every edge-connected piece consistently (flipping the minority of its faces), by
 // breadth-first search across edges shared by exactly two triangles. Returns the number of
 // edges used by more than two triangles; `closed` says whether every edge has two faces.
-// Edges are grouped by sorting, not hashing: one flat array, fast on meshes of millions of
-// faces.
-int orient_consistently(std::vector<Tri>& tris, int& flipped, bool& closed) {
+// Edges are grouped per lower vertex (a counting sort, then each vertex's few edges among
+// themselves): linear, and fast on meshes of millions of faces.
+int orient_consistently(std::vector<Tri>& tris, int vertex_count, int& flipped, bool& closed) {
   const size_t nf = tris.size();
-  struct Slot {
-    uint64_t key;  // (min vertex, max vertex)
-    uint32_t face;
-    uint8_t side;
-  };
-  std::vector<Slot> slots;
-  slots.reserve(3 * nf);
-  for (size_t f = 0; f < nf; ++f)
-    for (int s = 0; s < 3; ++s) {
-      slots.push_back({undirected_edge_key(tris[f][s], tris[f][(s + 1) % 3]),
-                       static_cast<uint32_t>(f), static_cast<uint8_t>(s)});
-    }
-  std::sort(slots.begin(), slots.end(), [](const Slot& x, const Slot& y) {
-    return x.key != y.key ? x.key < y.key : x.face < y.face;
-  });
+  std::vector<int> first(vertex_count + 1, 0);
+  for (const Tri& t : tris)
+    for (int s = 0; s < 3; ++s) ++first[std::min(t[s], t[(s + 1) % 3]) + 1];
+  for (int v = 0; v < vertex_count; ++v) first[v + 1] += first[v];
+  std::vector<int> upper(3 * nf), slot(3 * nf);  // the edge's other vertex; 3 face + side
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (size_t f = 0; f < nf; ++f)
+      for (int s = 0; s < 3; ++s) {
+        const int a = tris[f][s], b = tris[f][(s + 1) % 3];
+        const int k = fill[std::min(a, b)]++;
+        upper[k] = std::max(a, b);
+        slot[k] = static_cast<int>(3 * f) + s;
+      }
+  }
   std::vector<int> neighbour(3 * nf, -1);  // across edge slot s of face f, when manifold
   int non_manifold = 0;
-  for (size_t i = 0; i < slots.size();) {
-    size_t j = i;
-    while (j < slots.size() && slots[j].key == slots[i].key) ++j;
-    if (j - i == 2) {
-      neighbour[3 * slots[i].face + slots[i].side] = static_cast<int>(slots[i + 1].face);
-      neighbour[3 * slots[i + 1].face + slots[i + 1].side] = static_cast<int>(slots[i].face);
-    } else if (j - i > 2) {
-      ++non_manifold;
+  for (int v = 0; v < vertex_count; ++v)
+    for (int k = first[v]; k < first[v + 1]; ++k) {
+      if (upper[k] < 0) continue;  // already grouped
+      int uses = 1, other = -1;
+      for (int j = k + 1; j < first[v + 1]; ++j)
+        if (upper[j] == upper[k]) {
+          ++uses;
+          other = slot[j];
+          upper[j] = -1;
+        }
+      if (uses == 2) {
+        neighbour[slot[k]] = other / 3;
+        neighbour[other] = slot[k] / 3;
+      } else if (uses > 2) {
+        ++non_manifold;
+      }
     }
-    i = j;
-  }
   // Does face g traverse the edge a->b in that direction (in its input orientation)?
   auto runs = [&](int g, int a, int b) {
     for (int s = 0; s < 3; ++s)
@@ -235,7 +241,8 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
   tris = std::move(kept);
 
   bool closed = false;
-  r.non_manifold_edges = orient_consistently(tris, r.flipped_faces, closed);
+  r.non_manifold_edges =
+      orient_consistently(tris, static_cast<int>(points.size()), r.flipped_faces, closed);
   if (r.flipped_faces)
     r.warnings.push_back(std::to_string(r.flipped_faces) +
                          " faces were reversed to match their neighbours' orientation");
@@ -259,7 +266,10 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
 
   mesh.reserve(points.size(), points.size() + tris.size(), tris.size());
   for (const Vec3& p : points) mesh.add_vertex(to_om(p));
-  {
+  // A manifold (every vertex one fan, every edge two faces running it opposite ways, or one)
+  // is built in bulk; anything add_face would refuse or re-link goes face by face, so what is
+  // dropped and counted is what add_face decides.
+  if (r.non_manifold_edges > 0 || !build_connectivity(mesh, tris)) {
     MuteOpenMesh mute;
     for (const Tri& t : tris) {
       auto f = mesh.add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]),
