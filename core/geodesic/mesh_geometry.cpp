@@ -135,21 +135,25 @@ MeshGeometry make_mesh_geometry(const Mesh& mesh) {
         ++edge_count;
         continue;
       }
-      g.neighbor[f][i] = gh.idx();
-      auto k = mesh.halfedge_handle(gh);
-      int slot = 0;
-      while (k != opp && slot < 3) {
-        k = mesh.next_halfedge_handle(k);
-        ++slot;
-      }
-      GEOTEXT_ASSERT(slot < 3, "halfedge not found in its face");
-      g.neighbor_slot[f][i] = static_cast<std::int8_t>(slot);
+      g.neighbor[f][i] = gh.idx();  // its slot there is found below, from the corners
       if (f < gh.idx()) {
         edge_sum += g.edge_length[f][i];
         ++edge_count;
       }
     }
   }
+  // The neighbour's side is the one that starts where this side ends (it runs the edge the
+  // other way): read off the corners, one look at the neighbour's three, rather than walking
+  // its halfedges.
+  for (int f = 0; f < nf; ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int h = g.neighbor[f][i];
+      if (h < 0) continue;
+      const int slot = corner_of(g, h, g.corners[f][(i + 1) % 3]);
+      GEOTEXT_ASSERT(slot >= 0 && g.corners[h][(slot + 1) % 3] == g.corners[f][i],
+                     "a face's neighbour does not share its edge");
+      g.neighbor_slot[f][i] = static_cast<std::int8_t>(slot);
+    }
   // Boundary vertices start their CCW fan right after the boundary, so vertex_faces()
   // can walk one way; interior vertices keep any face.
   for (int v = 0; v < nv; ++v) {

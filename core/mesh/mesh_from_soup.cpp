@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
 
 #include <OpenMesh/Core/System/omstream.hh>
 
@@ -171,19 +170,31 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
   for (long long c : soup.corners) used[c] = 1;
   std::vector<int> remap(nv, -1);
   std::vector<Vec3> points;
-  std::unordered_map<PositionKey, int, PositionHash> first;
-  first.reserve(nv);
+  points.reserve(nv);
+  // Open addressing over one flat array (a slot holds an index into `points`, -1 when
+  // empty): no allocation per vertex, unlike a node-based map.
+  size_t capacity = 16;
+  while (capacity < 2 * static_cast<size_t>(nv)) capacity *= 2;
+  std::vector<int> slots(capacity, -1);
+  std::vector<PositionKey> keys;
+  keys.reserve(nv);
+  const PositionHash hash;
   for (long long i = 0; i < nv; ++i) {
     if (!used[i]) {
       ++r.unreferenced_vertices;
       continue;
     }
-    auto [it, inserted] = first.emplace(key_of(soup.points[i]), int(points.size()));
-    if (inserted)
+    const PositionKey key = key_of(soup.points[i]);
+    size_t at = hash(key) & (capacity - 1);
+    while (slots[at] >= 0 && !(keys[slots[at]] == key)) at = (at + 1) & (capacity - 1);
+    if (slots[at] < 0) {
+      slots[at] = static_cast<int>(points.size());
       points.push_back(soup.points[i]);
-    else
+      keys.push_back(key);
+    } else {
       ++r.welded_vertices;
-    remap[i] = it->second;
+    }
+    remap[i] = slots[at];
   }
   if (r.unreferenced_vertices)
     r.warnings.push_back(std::to_string(r.unreferenced_vertices) +

@@ -90,18 +90,23 @@ void BM_BaseCheck(benchmark::State& state) {
   faces_counter(state, m.mesh);
 }
 
-// What `times_ms.load` measures: the file to a mesh with its caches, the base check started
-// beside them (not waited for).
-void BM_LoadPipelineMesh(benchmark::State& state) {
+// What `times_ms.load` measures: the file to a mesh with its caches (load_ms, the counter),
+// alone or with the base check started beside them as emboss and build do (the check is
+// cancelled after each run; its own time is BM_BaseCheck).
+void load_pipeline_mesh_timed(benchmark::State& state, bool start_base_check) {
   const fs::path& f = model(static_cast<int>(state.range(0)));
   if (skip_missing(state, f)) return;
-  double faces = 0;
+  double faces = 0, load_ms = 0;
   for (auto _ : state) {
-    auto pm = load_pipeline_mesh(f, /*start_base_check=*/false);
+    auto pm = load_pipeline_mesh(f, start_base_check);
     faces = static_cast<double>(pm->mesh.n_faces());
+    load_ms = pm->load_ms;
   }
   state.counters["faces"] = faces;
+  state.counters["load_ms"] = load_ms;
 }
+void BM_LoadPipelineMesh(benchmark::State& state) { load_pipeline_mesh_timed(state, false); }
+void BM_LoadPipelineMeshBesideBaseCheck(benchmark::State& state) { load_pipeline_mesh_timed(state, true); }
 
 #define LOAD_MODELS(bm) BENCHMARK(bm)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime()
 LOAD_MODELS(BM_ReadMesh);
@@ -109,6 +114,7 @@ LOAD_MODELS(BM_MeshGeometry);
 LOAD_MODELS(BM_SurfaceQuery);
 LOAD_MODELS(BM_BaseCheck);
 LOAD_MODELS(BM_LoadPipelineMesh);
+LOAD_MODELS(BM_LoadPipelineMeshBesideBaseCheck);
 
 }  // namespace
 }  // namespace geotext
