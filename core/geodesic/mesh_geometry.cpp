@@ -404,18 +404,53 @@ std::optional<int> common_face(const MeshGeometry& geom, const SurfacePoint& a,
   return std::nullopt;
 }
 
-void FaceScratch::reset(int num_faces) {
-  if (static_cast<int>(stamp.size()) < num_faces) {
-    stamp.resize(num_faces, 0);
-    cost.resize(num_faces, 0.0);
-    parent.resize(num_faces, -1);
-    closed.resize(num_faces, 0);
-    point.resize(num_faces, Vec3(0.0));
+void FaceScratch::reset() {
+  for (size_t slot : used_) table_[slot].face = -1;
+  used_.clear();
+}
+
+// Fibonacci hashing: the top bits of the face times 2^32 / golden ratio, then linear probing.
+size_t FaceScratch::slot_of(int face) const {
+  return static_cast<size_t>((static_cast<std::uint32_t>(face) * 2654435769u) >> (32 - bits_));
+}
+
+const FaceScratch::Entry* FaceScratch::find(int face) const {
+  if (table_.empty()) return nullptr;
+  const size_t mask = table_.size() - 1;
+  for (size_t slot = slot_of(face);; slot = (slot + 1) & mask) {
+    if (table_[slot].face == face) return &table_[slot];
+    if (table_[slot].face < 0) return nullptr;
   }
-  ++epoch;
-  if (epoch == 0) {  // wrapped: clear once every 2^32 searches
-    std::fill(stamp.begin(), stamp.end(), 0u);
-    epoch = 1;
+}
+
+FaceScratch::Entry* FaceScratch::find(int face) {
+  return const_cast<Entry*>(static_cast<const FaceScratch&>(*this).find(face));
+}
+
+FaceScratch::Entry& FaceScratch::touch(int face) {
+  if (Entry* e = find(face)) return *e;
+  if (2 * (used_.size() + 1) > table_.size()) grow();
+  const size_t mask = table_.size() - 1;
+  size_t slot = slot_of(face);
+  while (table_[slot].face >= 0) slot = (slot + 1) & mask;
+  table_[slot] = Entry{face, 0, -1, std::numeric_limits<double>::infinity(), Vec3(0.0)};
+  used_.push_back(slot);
+  return table_[slot];
+}
+
+void FaceScratch::grow() {
+  std::vector<Entry> old;
+  old.reserve(used_.size());
+  for (size_t slot : used_) old.push_back(table_[slot]);
+  bits_ = std::max(bits_ + 1, 10);
+  table_.assign(size_t(1) << bits_, Entry{});
+  used_.clear();
+  const size_t mask = table_.size() - 1;
+  for (const Entry& e : old) {
+    size_t slot = slot_of(e.face);
+    while (table_[slot].face >= 0) slot = (slot + 1) & mask;
+    table_[slot] = e;
+    used_.push_back(slot);
   }
 }
 

@@ -90,18 +90,33 @@ void vertex_faces(const MeshGeometry& geom, int v, std::vector<int>& out);
 // Corner slot of vertex v in face f, or -1.
 int corner_of(const MeshGeometry& geom, int face, int v);
 
-// Per-thread scratch for searches over faces: epoch-stamped so reset() is O(1) and a query
-// costs only the faces it touches. Grows to the largest mesh the thread has seen.
-struct FaceScratch {
-  std::vector<std::uint32_t> stamp;  // per face: epoch at which the entry was written
-  std::vector<double> cost;          // per face: search cost (valid when stamp == epoch)
-  std::vector<int> parent;           // per face: predecessor face (valid when stamp == epoch)
-  std::vector<std::uint8_t> closed;  // per face: expanded flag (valid when stamp == epoch)
-  std::vector<Vec3> point;           // per face: search position (valid when stamp == epoch)
-  std::uint32_t epoch = 0;
-  void reset(int num_faces);         // new epoch; resizes (once) when the mesh is larger
-  bool seen(int f) const { return stamp[f] == epoch; }
-  void touch(int f) { if (stamp[f] != epoch) { stamp[f] = epoch; closed[f] = 0; } }
+// Per-thread scratch for searches over faces: a table of only the faces a query touches
+// (open addressing, cleared in O(touched)), so a query costs what it visits. Arrays with an
+// entry per face of the mesh would be allocated and first touched once per thread and mesh:
+// on a large mesh that cost more than all of a placement curve's searches.
+class FaceScratch {
+ public:
+  struct Entry {
+    int face = -1;          // -1: a free slot
+    std::uint8_t closed = 0;  // expanded
+    int parent = -1;        // predecessor face
+    double cost = 0.0;      // search cost
+    Vec3 point{0.0};        // search position
+  };
+  void reset();             // forgets every face touched since the last reset
+  const Entry* find(int face) const;  // nullptr when not touched since reset()
+  Entry* find(int face);
+  bool seen(int face) const { return find(face) != nullptr; }
+  // The face's entry, made when new: not closed, no parent, cost +infinity. A later touch of
+  // another face may move the entries: do not keep references across it.
+  Entry& touch(int face);
+
+ private:
+  size_t slot_of(int face) const;
+  void grow();
+  std::vector<Entry> table_;  // a power of two in size, at most half full
+  std::vector<size_t> used_;  // slots in use, for reset()
+  int bits_ = 0;
 };
 FaceScratch& thread_face_scratch();
 

@@ -59,17 +59,17 @@ Vec3 crossing_towards(Vec3 A, Vec3 B, Vec3 p, Vec3 b) {
 bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
                 const PathOptions& opt, std::vector<int>& strip, PathResult& result) {
   FaceScratch& s = thread_face_scratch();
-  s.reset(geom.num_faces);
+  s.reset();
   const Vec3 pa = position(geom, a), pb = position(geom, b);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
   std::vector<int> faces;
   incident_faces(geom, a, faces);
   for (int f : faces) {
-    s.touch(f);
-    s.cost[f] = 0.0;
-    s.point[f] = pa;
-    s.parent[f] = -1;
+    FaceScratch::Entry& e = s.touch(f);
+    e.cost = 0.0;
+    e.point = pa;
+    e.parent = -1;
     open.push({opt.heuristic_weight * glm::length(pa - pb), f});
   }
   std::vector<int> targets;
@@ -78,8 +78,9 @@ bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePo
   while (!open.empty()) {
     const auto [key, f] = open.top();
     open.pop();
-    if (s.closed[f]) continue;
-    s.closed[f] = 1;
+    FaceScratch::Entry& ef = *s.find(f);
+    if (ef.closed) continue;
+    ef.closed = 1;
     if (++result.visited_faces > opt.max_visited_faces) {
       result.failure = "shortest path: visit budget of " + std::to_string(opt.max_visited_faces) +
                        " faces exceeded (points too far apart for a local path)";
@@ -89,7 +90,8 @@ bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePo
       goal = f;
       break;
     }
-    const Vec3 pf = s.point[f];
+    const Vec3 pf = ef.point;  // copied: touching a neighbour may move the entries
+    const double cf = ef.cost;
     const double tol = face_tolerance(geom, f);
     for (int i = 0; i < 3; ++i) {
       const int g = geom.neighbor[f][i];
@@ -97,19 +99,15 @@ bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePo
       // not be unfolded across it. The zero-area faces beside it are reached through their
       // other edges.
       if (g < 0 || geom.edge_length[f][i] <= tol) continue;
-      if (!s.seen(g)) {
-        s.touch(g);
-        s.cost[g] = std::numeric_limits<double>::infinity();
-      } else if (s.closed[g]) {
-        continue;
-      }
+      FaceScratch::Entry& eg = s.touch(g);
+      if (eg.closed) continue;
       const Vec3 x = crossing_towards(geom.positions[geom.corners[f][i]],
                                       geom.positions[geom.corners[f][(i + 1) % 3]], pf, pb);
-      const double c = s.cost[f] + glm::length(x - pf);
-      if (!(c < s.cost[g])) continue;
-      s.cost[g] = c;
-      s.point[g] = x;
-      s.parent[g] = f;
+      const double c = cf + glm::length(x - pf);
+      if (!(c < eg.cost)) continue;
+      eg.cost = c;
+      eg.point = x;
+      eg.parent = f;
       open.push({c + opt.heuristic_weight * glm::length(x - pb), g});
     }
   }
@@ -118,7 +116,7 @@ bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePo
     return false;
   }
   strip.clear();
-  for (int f = goal; f >= 0; f = s.parent[f]) strip.push_back(f);
+  for (int f = goal; f >= 0; f = s.find(f)->parent) strip.push_back(f);
   std::reverse(strip.begin(), strip.end());
   return true;
 }

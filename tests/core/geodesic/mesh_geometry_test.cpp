@@ -1,5 +1,7 @@
 #include "core/geodesic/mesh_geometry.h"
 
+#include <cmath>
+
 #include "tests/core/geodesic/geodesic_test_util.h"
 
 namespace geotext {
@@ -77,11 +79,39 @@ TEST(MeshGeometry, VertexFansAreOrderedAndScratchResetsCheaply) {
     EXPECT_NEAR(sum, g.angle_sum[v], 1e-12);
   }
   FaceScratch& s = thread_face_scratch();
-  s.reset(g.num_faces);
+  s.reset();
   s.touch(2);
   EXPECT_TRUE(s.seen(2));
-  s.reset(g.num_faces);
+  s.reset();
   EXPECT_FALSE(s.seen(2));
+}
+
+// The scratch keeps what was written across its own growth, makes new entries fresh, and
+// forgets everything at reset.
+TEST(FaceScratch, EntriesSurviveGrowthAndResetForgetsThem) {
+  FaceScratch s;
+  for (int f = 0; f < 50000; f += 3) {
+    FaceScratch::Entry& e = s.touch(f);
+    EXPECT_TRUE(std::isinf(e.cost));
+    EXPECT_EQ(e.parent, -1);
+    e.cost = f;
+    e.parent = f + 1;
+    e.closed = f % 2;
+  }
+  for (int f = 0; f < 50000; ++f) {
+    const FaceScratch::Entry* e = s.find(f);
+    if (f % 3 != 0) {
+      ASSERT_EQ(e, nullptr) << f;
+      continue;
+    }
+    ASSERT_NE(e, nullptr) << f;
+    EXPECT_EQ(e->cost, f);
+    EXPECT_EQ(e->parent, f + 1);
+    EXPECT_EQ(e->closed, f % 2);
+  }
+  s.reset();
+  for (int f = 0; f < 50000; f += 3) ASSERT_FALSE(s.seen(f)) << f;
+  EXPECT_TRUE(std::isinf(s.touch(3).cost));
 }
 
 }  // namespace
