@@ -8,9 +8,11 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "core/mesh/make_shapes.h"
 #include "core/patch/check_patch.h"
 
 namespace geotext {
@@ -194,6 +196,42 @@ TEST(FindIntersections, SharedEdgePairsAgreeWithCgalOnAGrid) {
   EXPECT_GT(checked, 10000);
   EXPECT_GT(hits, 1000);
   EXPECT_LT(hits, checked - 1000);
+}
+
+// A whole mesh (the base check's case: every box against every box, the segment tree splitting
+// at its large cutoff) finds exactly the pairs a search of the faces near the crossing alone
+// finds. A big sphere (81,920 faces) with a small one through its surface at (1, 0, 0).
+TEST(FindIntersections, WholeMeshSearchFindsWhatASearchOfTheCrossingFinds) {
+  const Mesh big = make_icosphere({.radius = 1, .subdivisions = 6});
+  const Mesh small = make_icosphere({.radius = 0.1, .subdivisions = 2});
+  std::vector<Vec3> pos;
+  Tris tris;
+  for (const Mesh* m : {&big, &small}) {
+    const int first = static_cast<int>(pos.size());
+    const Vec3 shift = m == &small ? Vec3(1, 0, 0) : Vec3(0);
+    for (auto v : m->vertices()) pos.push_back(to_glm(m->point(v)) + shift);
+    for (auto f : m->faces()) {
+      const auto c = face_corners(*m, f);
+      tris.push_back({c[0] + first, c[1] + first, c[2] + first});
+    }
+  }
+  const Pairs all = find_intersections(pos, tris);
+  ASSERT_FALSE(all.empty());
+  // The faces within 0.2 of the crossing, searched alone.
+  Tris near;
+  std::vector<int> index;
+  for (int f = 0; f < static_cast<int>(tris.size()); ++f) {
+    const Vec3 c = (pos[tris[f][0]] + pos[tris[f][1]] + pos[tris[f][2]]) / 3.0;
+    if (glm::length(c - Vec3(1, 0, 0)) < 0.2) {
+      near.push_back(tris[f]);
+      index.push_back(f);
+    }
+  }
+  ASSERT_LT(near.size(), 5000u);
+  Pairs want;
+  for (auto [a, b] : find_intersections(pos, near)) want.push_back({index[a], index[b]});
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(all, want);
 }
 
 }  // namespace
