@@ -9,22 +9,22 @@ set xlabel 'mesh faces'
 set ylabel 'ms (median)'
 set multiplot layout 1,2
 $far << EOD
-14696 0.126731 0.423764 55.2161 0.020498 0.197985 34.0968 100.72 209.662
-19816 0.125159 0.411932 44.3197 0.020588 0.197484 46.9263 101.132 NaN
-35176 0.123775 0.4107 46.7665 0.020087 0.196324 95.4191 160.412 NaN
-96616 0.124417 0.423183 44.1996 0.02018 0.211861 245.315 291.102 NaN
-342376 0.128212 0.399077 53.8913 0.020377 0.202163 990.67 1054.37 NaN
-1325416 0.155235 0.614145 121.112 0.025738 0.240887 4031.48 4183.86 NaN
+14696 0.179701 0.000181 10.7878 0.59016 0.11061 0.621261 13.2139 57.638
+19816 0.202265 0.00035 11.1015 0.640005 0.112683 0.712744 13.8193 NaN
+35176 0.186224 0.00023 10.8711 0.587837 0.109281 0.824227 13.6595 NaN
+96616 0.180214 0.00018 10.296 0.575035 0.107867 1.18868 13.3011 NaN
+342376 0.188227 0.00017 10.8512 0.606732 0.111302 2.77189 15.4917 NaN
+1325416 0.212595 0.00018 11.0317 0.587585 0.110018 271.828 284.912 NaN
 EOD
 set title 'bunny + far component, "GeoText" dynamic'
-plot $far using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.039)', $far using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.064)', $far using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.165)', $far using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.040)', $far using 1:6 with linespoints lw 2 pt 7 title 'collision (slope 0.037)', $far using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 1.06)', $far using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.840)', NaN notitle
+plot $far using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.020)', $far using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope -0.084)', $far using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.001)', $far using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope -0.006)', $far using 1:6 with linespoints lw 2 pt 7 title 'collision (slope -0.002)', $far using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 1.17)', $far using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.547)', NaN notitle
 $table << EOD
-3072 0.076477 0.320448 40.6111 NaN 0.001945 0.782295 43.5694 134.2
-14696 0.150026 0.423695 55.3376 NaN 0.188416 36.6687 117.813 209.662
-268686 0.342511 1.03837 128.902 NaN 0.257127 746.541 905.085 2524.83
-345928 0.276145 0.756626 154.177 NaN 0.001991 1236.43 1410.45 3625.26
-1383712 9.81629 1.31813 496.06 NaN 0.002266 5503.6 6043.12 19371.9
+3072 0.149403 0.000441 11.617 0.643013 0.104668 0.817053 14.059 44.6282
+14696 0.152651 0.000191 10.7894 0.575214 0.59926 0.673 13.7375 57.638
+268686 0.375244 0.000471 29.1048 1.1425 2.59949 2.83065 39.4113 705.227
+345928 0.388959 0.000492 29.3054 1.27396 2.29456 4.17625 42.3665 1146.98
+1383712 0.642633 0.000551 51.8991 1.45064 4.00769 180.557 251.817 4330.05
 EOD
 set title 'table models, "GeoText" static'
-plot $table using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.614)', $table using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.231)', $table using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.372)', $table using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope n/a)', $table using 1:6 with linespoints lw 2 pt 7 title 'collision (slope -0.098)', $table using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 1.38)', $table using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.783)', $table using 1:9 with linespoints lw 2 dt 2 pt 5 lc rgb 'black' title 'Boolean baseline total (slope 0.813)'
+plot $table using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.249)', $table using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.093)', $table using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.258)', $table using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.158)', $table using 1:6 with linespoints lw 2 pt 7 title 'collision (slope 0.576)', $table using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 0.742)', $table using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.419)', $table using 1:9 with linespoints lw 2 dt 2 pt 5 lc rgb 'black' title 'Boolean baseline total (slope 0.773)'
 unset multiplot
