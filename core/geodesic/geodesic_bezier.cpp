@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/base/errors.h"
+#include "core/geodesic/shortest_path.h"
 
 namespace geotext {
 namespace {
@@ -98,9 +99,25 @@ BezierResult geodesic_bezier(const MeshGeometry& geom, std::span<const SurfacePo
     samples.push_back({1.0, control.back()});
   } else if (opt.sampling == BezierSampling::Uniform) {
     if (opt.samples < 1) throw InputError("geodesic Bézier needs at least 1 sample interval");
-    for (int k = 1; k <= opt.samples; ++k) {
+    // de Casteljau's first row joins the same control points at every t: its shortest paths
+    // are found once and each t reads its point off them (glerp's own point_along), which
+    // is what eval_geodesic_bezier computes, with a third fewer searches for a cubic.
+    std::vector<PathResult> first_row;
+    for (size_t i = 0; i + 1 < control.size() && failure.empty(); ++i) {
+      first_row.push_back(shortest_path(geom, control[i], control[i + 1], opt.path));
+      if (!first_row.back().ok) failure = first_row.back().failure;
+    }
+    for (int k = 1; k <= opt.samples && failure.empty(); ++k) {
       const double t = static_cast<double>(k) / opt.samples;
-      GlerpResult g = eval_geodesic_bezier(geom, control, t, opt.path);
+      if (k == opt.samples) {  // t = 1: the last control point, as eval_geodesic_bezier gives
+        samples.push_back({t, control.back()});
+        break;
+      }
+      std::vector<SurfacePoint> pts;
+      for (size_t i = 0; i < first_row.size(); ++i)
+        pts.push_back(first_row[i].path.points.size() > 1 ? point_along(geom, first_row[i].path, t)
+                                                           : control[i]);
+      GlerpResult g = eval_geodesic_bezier(geom, pts, t, opt.path);
       if (g.path_failed) {
         failure = std::move(g.failure);
         break;

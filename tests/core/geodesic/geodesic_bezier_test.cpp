@@ -75,5 +75,31 @@ TEST(GeodesicBezier, StaysOnACurvedSurfaceAndRejectsBadInput) {
   EXPECT_THROW(geodesic_bezier(g, one), InputError);
 }
 
+// Uniform samples read de Casteljau's first row off paths found once: each sample is still
+// exactly the curve's own point at its t (eval_geodesic_bezier), for quadratic and cubic
+// controls on a curved surface.
+TEST(GeodesicBezier, UniformSamplesAreTheCurvesPointsAtTheirParameters) {
+  const MeshGeometry g = make_mesh_geometry(make_icosphere({.radius = 1, .subdivisions = 4}));
+  const std::vector<SurfacePoint> cubic = {test::locate(g, glm::normalize(Vec3(1, 0, 0.2))),
+                                           test::locate(g, glm::normalize(Vec3(1, 0.5, 0.6))),
+                                           test::locate(g, glm::normalize(Vec3(0.6, 0.8, -0.3))),
+                                           test::locate(g, glm::normalize(Vec3(0.2, 1, 0.1)))};
+  for (size_t n : {3u, 4u}) {
+    const std::vector<SurfacePoint> c(cubic.begin(), cubic.begin() + n);
+    for (int samples : {1, 3, 4, 7}) {
+      const BezierResult r = geodesic_bezier(g, c, {.sampling = BezierSampling::Uniform, .samples = samples});
+      ASSERT_TRUE(r.ok);
+      ASSERT_EQ(r.sample_indices.size(), static_cast<size_t>(samples + 1));
+      for (int k = 0; k <= samples; ++k) {
+        const double t = static_cast<double>(k) / samples;
+        EXPECT_EQ(r.sample_params[k], t);
+        const Vec3 want = position(g, eval_geodesic_bezier(g, c, t).point);
+        const Vec3 got = position(g, r.path.points[r.sample_indices[k]]);
+        EXPECT_LT(glm::length(got - want), 1e-14) << n << " controls, sample " << k << " of " << samples;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace geotext
