@@ -9,22 +9,22 @@ set xlabel 'mesh faces'
 set ylabel 'ms (median)'
 set multiplot layout 1,2
 $far << EOD
-14696 0.179701 0.000181 10.7878 0.59016 0.11061 0.621261 13.2139 57.638
-19816 0.202265 0.00035 11.1015 0.640005 0.112683 0.712744 13.8193 NaN
-35176 0.186224 0.00023 10.8711 0.587837 0.109281 0.824227 13.6595 NaN
-96616 0.180214 0.00018 10.296 0.575035 0.107867 1.18868 13.3011 NaN
-342376 0.188227 0.00017 10.8512 0.606732 0.111302 2.77189 15.4917 NaN
-1325416 0.212595 0.00018 11.0317 0.587585 0.110018 271.828 284.912 NaN
+14696 0.162808 0.000141 10.0053 0.453359 0.101436 0.584661 11.9857 53.6162
+19816 0.171586 0.00019 9.97187 0.465396 0.104469 0.611172 12.0815 NaN
+35176 0.160485 0.000131 9.87895 0.459201 0.100789 0.745828 12.072 NaN
+96616 0.178169 0.00014 10.2068 0.461737 0.102565 1.03222 12.7145 NaN
+342376 0.204931 0.00016 10.1324 0.470653 0.102053 2.93304 14.705 NaN
+1325416 0.258679 0.00035 12.8065 0.629056 0.138352 298.425 313.72 NaN
 EOD
 set title 'bunny + far component, "GeoText" dynamic'
-plot $far using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.020)', $far using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope -0.084)', $far using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.001)', $far using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope -0.006)', $far using 1:6 with linespoints lw 2 pt 7 title 'collision (slope -0.002)', $far using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 1.17)', $far using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.547)', NaN notitle
+plot $far using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.098)', $far using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.146)', $far using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.046)', $far using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.058)', $far using 1:6 with linespoints lw 2 pt 7 title 'collision (slope 0.053)', $far using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 1.22)', $far using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.591)', NaN notitle
 $table << EOD
-3072 0.149403 0.000441 11.617 0.643013 0.104668 0.817053 14.059 44.6282
-14696 0.152651 0.000191 10.7894 0.575214 0.59926 0.673 13.7375 57.638
-268686 0.375244 0.000471 29.1048 1.1425 2.59949 2.83065 39.4113 705.227
-345928 0.388959 0.000492 29.3054 1.27396 2.29456 4.17625 42.3665 1146.98
-1383712 0.642633 0.000551 51.8991 1.45064 4.00769 180.557 251.817 4330.05
+3072 0.075166 0.00014 7.7105 0.344097 0.065846 0.506193 9.16547 27.7215
+14696 0.127693 0.000151 9.976 0.431358 0.529306 0.579702 12.2686 53.6162
+268686 0.351409 0.00037 27.7191 0.875245 2.43563 2.81028 36.661 527.422
+345928 0.307266 0.000291 21.3699 0.699067 1.63015 2.96683 29.4919 806.488
+1383712 0.755595 0.000601 62.0481 1.5494 5.07927 192.094 262.32 4897.26
 EOD
 set title 'table models, "GeoText" static'
-plot $table using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.249)', $table using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.093)', $table using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.258)', $table using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.158)', $table using 1:6 with linespoints lw 2 pt 7 title 'collision (slope 0.576)', $table using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 0.742)', $table using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.419)', $table using 1:9 with linespoints lw 2 dt 2 pt 5 lc rgb 'black' title 'Boolean baseline total (slope 0.773)'
+plot $table using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.356)', $table using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.235)', $table using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.319)', $table using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.226)', $table using 1:6 with linespoints lw 2 pt 7 title 'collision (slope 0.652)', $table using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 0.805)', $table using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.467)', $table using 1:9 with linespoints lw 2 dt 2 pt 5 lc rgb 'black' title 'Boolean baseline total (slope 0.824)'
 unset multiplot
