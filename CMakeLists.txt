@@ -42,6 +42,7 @@ find_package(Freetype REQUIRED)
 find_package(harfbuzz CONFIG QUIET)
 pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 

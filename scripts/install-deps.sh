@@ -9,7 +9,7 @@ $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config git ccache \
   libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
-  libfreetype-dev libharfbuzz-dev libfontconfig-dev libcgal-dev libgmp-dev libmpfr-dev \
+  libfreetype-dev libharfbuzz-dev libfribidi-dev libfontconfig-dev libcgal-dev libgmp-dev libmpfr-dev \
   lib3mf-dev \
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \

@@ -1,6 +1,7 @@
 // A loaded font face: the one resource class of core/font. It owns a FreeType face (for
 // outlines) and a HarfBuzz font (for shaping); no other part of the project includes
-// FreeType, HarfBuzz or fontconfig (core/CMakeLists.txt links them to this stage only).
+// FreeType, HarfBuzz, FriBidi or fontconfig (core/CMakeLists.txt links them to this stage
+// only).
 // Fonts are found by family and style through fontconfig, or loaded from a .ttf/.otf/.ttc
 // file.
 #pragma once

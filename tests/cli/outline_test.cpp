@@ -186,5 +186,23 @@ TEST(CliOutline, Help) {
   EXPECT_NE(r.out.find("--allow-missing"), std::string::npos);
 }
 
+// Mixed directions from the command line: the glyphs come in visual order ("Cafe ", "42",
+// then the Arabic word right to left), and --direction ltr keeps the text as one run.
+TEST(CliOutline, MixedDirectionsComeInVisualOrder) {
+  const auto r = run_geotext("outline --text 'Cafe شاي 42' --font 'DejaVu Sans' --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("right_to_left"), false);
+  std::string visual;
+  for (const auto& g : j.at("glyphs")) visual += g.at("text").get<std::string>();
+  EXPECT_EQ(visual, "Cafe 42 ياش");
+  const auto one = run_geotext("outline --text 'Cafe شاي 42' --font 'DejaVu Sans' --direction ltr --json");
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  const nlohmann::json k = nlohmann::json::parse(one.out);
+  std::string logical;
+  for (const auto& g : k.at("glyphs")) logical += g.at("text").get<std::string>();
+  EXPECT_EQ(logical, "Cafe شاي 42");
+}
+
 }  // namespace
 }  // namespace geotext

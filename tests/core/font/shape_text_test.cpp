@@ -3,6 +3,10 @@
 #include "core/font/shape_text.h"
 
 #include <gtest/gtest.h>
+#include <hb.h>
+
+#include <string>
+#include <vector>
 
 #include "core/base/errors.h"
 
@@ -177,6 +181,85 @@ TEST(ShapeText, OutlinesCanBeSkipped) {
   ASSERT_EQ(run.glyphs.size(), 2u);
   EXPECT_TRUE(run.glyphs[0].outline.contours.empty());
   EXPECT_GT(run.glyphs[0].advance.x, 0.0);
+}
+
+// HarfBuzz alone on one run of text, with the font file opened again: the glyph ids the
+// mixed-direction shaping must give for that run.
+std::vector<uint32_t> harfbuzz_glyphs(const std::string& font_file, const std::string& text,
+                                      hb_direction_t direction) {
+  hb_blob_t* blob = hb_blob_create_from_file(font_file.c_str());
+  hb_face_t* face = hb_face_create(blob, 0);
+  hb_font_t* font = hb_font_create(face);
+  hb_buffer_t* buf = hb_buffer_create();
+  hb_buffer_add_utf8(buf, text.data(), int(text.size()), 0, int(text.size()));
+  hb_buffer_set_direction(buf, direction);
+  hb_buffer_guess_segment_properties(buf);
+  hb_shape(font, buf, nullptr, 0);
+  unsigned n = 0;
+  const hb_glyph_info_t* info = hb_buffer_get_glyph_infos(buf, &n);
+  std::vector<uint32_t> ids;
+  for (unsigned i = 0; i < n; ++i) ids.push_back(info[i].codepoint);
+  hb_buffer_destroy(buf);
+  hb_font_destroy(font);
+  hb_face_destroy(face);
+  hb_blob_destroy(blob);
+  return ids;
+}
+
+std::vector<uint32_t> ids_of(const GlyphRun& run) {
+  std::vector<uint32_t> ids;
+  for (const ShapedGlyph& g : run.glyphs) ids.push_back(g.glyph_id);
+  return ids;
+}
+
+std::vector<uint32_t> joined(std::initializer_list<std::vector<uint32_t>> parts) {
+  std::vector<uint32_t> all;
+  for (const auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  return all;
+}
+
+// "Cafe شاي 42" by UAX #9: a left-to-right paragraph (its first strong letter is Latin);
+// the Arabic letters are level 1, the space after them too (between right-to-left letters and
+// numbers), and "42" becomes an Arabic number at level 2. Reordered: "Cafe ", "42", then the
+// Arabic word with its space, right to left. Each run must be HarfBuzz's own shaping of it.
+TEST(ShapeText, MixedDirectionsShapeEachRunInVisualOrder) {
+  const Font f = load_font("DejaVu Sans");
+  const GlyphRun run = shape_text(f, "Cafe شاي 42");
+  EXPECT_FALSE(run.right_to_left);
+  const auto want = joined({harfbuzz_glyphs(f.file(), "Cafe ", HB_DIRECTION_LTR),
+                            harfbuzz_glyphs(f.file(), "42", HB_DIRECTION_LTR),
+                            harfbuzz_glyphs(f.file(), "شاي ", HB_DIRECTION_RTL)});
+  EXPECT_EQ(ids_of(run), want);
+  std::string visual;
+  for (const ShapedGlyph& g : run.glyphs) visual += g.text;
+  EXPECT_EQ(visual, "Cafe 42 ياش");  // each glyph's own text, read left to right on the page
+  // The Arabic word stays joined: its middle letter is not the isolated form.
+  const uint32_t isolated_alef = shape_text(f, "ا").glyphs.at(0).glyph_id;
+  bool found_alef = false;
+  for (const ShapedGlyph& g : run.glyphs)
+    if (g.text == "ا") {
+      found_alef = true;
+      EXPECT_NE(g.glyph_id, isolated_alef);
+    }
+  EXPECT_TRUE(found_alef);
+  // Pens advance left to right over the whole line.
+  for (size_t i = 1; i < run.glyphs.size(); ++i) EXPECT_GT(run.glyphs[i].pen.x, run.glyphs[i - 1].pen.x);
+  EXPECT_NEAR(run.width, run.glyphs.back().pen.x + run.glyphs.back().advance.x, 1e-12);
+}
+
+// A right-to-left paragraph (first strong letter Hebrew) with a Latin word: the Latin word is
+// level 2, so it stands to the left of the Hebrew word and its space, and reads left to right.
+TEST(ShapeText, RightToLeftParagraphWithALatinWord) {
+  const Font f = load_font("DejaVu Sans");
+  const GlyphRun run = shape_text(f, "שלום abc");
+  EXPECT_TRUE(run.right_to_left);
+  EXPECT_EQ(ids_of(run), joined({harfbuzz_glyphs(f.file(), "abc", HB_DIRECTION_LTR),
+                                 harfbuzz_glyphs(f.file(), "שלום ", HB_DIRECTION_RTL)}));
+  // An explicit direction still shapes the whole text as one run, as asked.
+  ShapeOptions ltr;
+  ltr.direction = TextDirection::LeftToRight;
+  EXPECT_EQ(ids_of(shape_text(f, "שלום abc", ltr)),
+            harfbuzz_glyphs(f.file(), "שלום abc", HB_DIRECTION_LTR));
 }
 
 }  // namespace
