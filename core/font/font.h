@@ -19,6 +19,14 @@ namespace geotext {
 inline constexpr const char* kDefaultFontFamily = "Liberation Sans";
 inline constexpr const char* kFallbackFontFamily = "DejaVu Sans";
 
+// One axis of a variable font set to a value in the axis's own units ("wght" 700, "wdth" 80),
+// as FreeType's design coordinates and HarfBuzz's variations take it.
+struct FontVariation {
+  std::string axis;  // the OpenType axis tag, four characters: "wght", "wdth", "opsz", "ital"
+  double value = 0.0;
+  bool operator==(const FontVariation&) const = default;
+};
+
 struct FontImpl;  // FreeType + HarfBuzz handles; defined in core/font/font_impl.h only
 
 // An immutable, cheaply copyable handle to one face of one font file. Copies share the

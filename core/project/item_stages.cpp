@@ -18,12 +18,13 @@ bool same_curve(const ProjectItem& a, const ProjectItem& b) {
 }
 
 bool same_shape(const ProjectItem& a, const ProjectItem& b) {
-  return a.text == b.text && a.font == b.font;
+  return a.text == b.text && a.svg == b.svg && a.font == b.font && a.variations == b.variations;
 }
 
 bool same_layout(const ProjectItem& a, const ProjectItem& b) {
   return a.size == b.size && a.fit == b.fit && a.mapping == b.mapping && a.spacing == b.spacing &&
-         a.start == b.start && a.align == b.align && a.samples == b.samples;
+         a.start == b.start && a.align == b.align && a.samples == b.samples &&
+         a.line_spacing == b.line_spacing;
 }
 
 bool same_build(const ProjectItem& a, const ProjectItem& b) {

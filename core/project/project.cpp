@@ -119,14 +119,41 @@ ProjectCurvePoint parse_curve_point(const json& obj, const std::string& where,
   return p;
 }
 
-ProjectItem parse_item(const json& obj, const std::string& where, const std::string& source) {
+// "variations": {"wght": 700, "wdth": 80}; the axes the font has are checked when it loads.
+std::vector<FontVariation> parse_variations(const FieldReader& r) {
+  std::vector<FontVariation> out;
+  const json* v = r.find("variations");
+  if (!v) return out;
+  if (!v->is_object())
+    r.fail(r.name("variations"), "must be an object of axis tags and values, e.g. {\"wght\": 700}");
+  for (const auto& [tag, value] : v->items()) {
+    if (tag.size() != 4)
+      r.fail(r.name("variations"), "has axis '" + tag + "': axis tags are four characters (\"wght\", \"wdth\")");
+    if (!value.is_number() || !std::isfinite(value.get<double>()))
+      r.fail(r.name("variations") + "." + tag, "must be a finite number");
+    out.push_back({tag, value.get<double>()});
+  }
+  return out;
+}
+
+ProjectItem parse_item(const json& obj, const std::string& where, const std::string& source,
+                       const std::filesystem::path& base_dir) {
   FieldReader r(obj, where, source);
   ProjectItem item;
   item.extra = obj;
-  r.require("text");
+  std::string svg;
+  r.string("svg", svg);
+  if (!svg.empty()) {
+    std::filesystem::path p = svg;
+    item.svg = (p.is_absolute() ? p : base_dir / p).lexically_normal();
+  }
+  if (item.svg.empty()) r.require("text");
   r.string("text", item.text);
-  if (item.text.empty()) r.fail(r.name("text"), "must not be empty");
+  if (item.text.empty() && item.svg.empty())
+    r.fail(r.name("text"), "must not be empty (or give \"svg\", a logo file)");
   r.string("font", item.font);
+  item.variations = parse_variations(r);
+  r.number("line_spacing", item.line_spacing, /*positive=*/true);
   r.number("size", item.size, /*positive=*/true);
   r.boolean("fit", item.fit);
   r.choice("mapping", item.mapping, kMappings);
@@ -192,7 +219,8 @@ Project parse_project(const json& doc, const std::filesystem::path& base_dir,
   const json& items = r.require("items");
   if (!items.is_array()) r.fail("items", "must be an array");
   for (size_t i = 0; i < items.size(); ++i)
-    project.items.push_back(parse_item(items[i], "items[" + std::to_string(i) + "]", what));
+    project.items.push_back(
+        parse_item(items[i], "items[" + std::to_string(i) + "]", what, base_dir));
   return project;
 }
 
@@ -222,7 +250,19 @@ json project_to_json(const Project& project, const std::filesystem::path& base_d
   for (const auto& item : project.items) {
     json o = item.extra.is_object() ? item.extra : json::object();
     o["text"] = item.text;
+    if (item.svg.empty())
+      o.erase("svg");
+    else
+      o["svg"] = std::filesystem::proximate(item.svg, base_dir).generic_string();
     o["font"] = item.font;
+    if (item.variations.empty()) {
+      o.erase("variations");
+    } else {
+      json v = json::object();
+      for (const FontVariation& a : item.variations) v[a.axis] = a.value;
+      o["variations"] = std::move(v);
+    }
+    o["line_spacing"] = item.line_spacing;
     o["size"] = item.size;
     o["fit"] = item.fit;
     o["mapping"] = to_string(item.mapping);

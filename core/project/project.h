@@ -12,6 +12,7 @@
 
 #include "core/base/length_unit.h"
 #include "core/base/types.h"
+#include "core/font/font.h"
 #include "core/patch/build_text.h"
 #include "core/layout/layout_text.h"
 
@@ -30,8 +31,12 @@ struct ProjectCurvePoint {
 };
 
 struct ProjectItem {
-  std::string text;                             // UTF-8, non-empty
+  std::string text;                             // UTF-8, non-empty unless `svg`; '\n' starts a line
+  std::filesystem::path svg;                    // a logo: an SVG file laid out instead of the text
+                                                // (absolute in memory, relative in the file)
   std::string font;                             // family[:style] or a font file; "" = default
+  std::vector<FontVariation> variations;        // variable-font axis values; empty = the default instance
+  double line_spacing = 1.0;                    // × the font's line height between lines (> 0)
   double size = 1.0;                            // em height, mesh units (> 0); ignored with fit
   bool fit = false;                             // size chosen so the text spans the curve
   Mapping mapping = Mapping::Static;           // paper §3.2.2 (core/layout)

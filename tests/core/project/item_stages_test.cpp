@@ -41,7 +41,9 @@ TEST(StageChanges, EachEditMakesItsStageAndTheLaterOnesStale) {
     EXPECT_TRUE(d.build);
   }
   for (auto change : {+[](ProjectItem& i) { i.text = "X"; },
-                      +[](ProjectItem& i) { i.font = "DejaVu Sans"; }}) {
+                      +[](ProjectItem& i) { i.font = "DejaVu Sans"; },
+                      +[](ProjectItem& i) { i.svg = "logo.svg"; },
+                      +[](ProjectItem& i) { i.variations = {{"wght", 700}}; }}) {
     b = a;
     change(b);
     const StageDirty d = stage_changes(a, b);
@@ -54,7 +56,8 @@ TEST(StageChanges, EachEditMakesItsStageAndTheLaterOnesStale) {
                       +[](ProjectItem& i) { i.samples = 9; },
                       +[](ProjectItem& i) { i.spacing = 0.1; },
                       +[](ProjectItem& i) { i.start = 0.2; },
-                      +[](ProjectItem& i) { i.align = Align::Center; }}) {
+                      +[](ProjectItem& i) { i.align = Align::Center; },
+                      +[](ProjectItem& i) { i.line_spacing = 1.5; }}) {
     b = a;
     change(b);
     const StageDirty d = stage_changes(a, b);

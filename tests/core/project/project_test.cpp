@@ -95,6 +95,39 @@ TEST(Project, DefaultsForOptionalFields) {
   EXPECT_EQ(p.unit, LengthUnit::Millimeter);  // files from before units read as mm
 }
 
+TEST(Project, LogoVariationsAndLineSpacingAreReadAndWritten) {
+  json doc = sample_doc();
+  doc["items"][0]["text"] = "";
+  doc["items"][0]["svg"] = "logos/mark.svg";
+  doc["items"][0]["variations"] = {{"wght", 700}, {"wdth", 80.5}};
+  doc["items"][0]["line_spacing"] = 1.25;
+  Project p = parse_project(doc, "/base/dir", "p.json");
+  const ProjectItem& it = p.items[0];
+  EXPECT_EQ(it.svg, fs::path("/base/dir/logos/mark.svg"));
+  EXPECT_EQ(it.text, "");  // a logo needs no text
+  ASSERT_EQ(it.variations.size(), 2u);
+  EXPECT_EQ(it.variations[0], (FontVariation{"wdth", 80.5}));  // JSON object order: by tag
+  EXPECT_EQ(it.variations[1], (FontVariation{"wght", 700}));
+  EXPECT_DOUBLE_EQ(it.line_spacing, 1.25);
+
+  json out = project_to_json(p, "/base");
+  EXPECT_EQ(out["items"][0]["svg"], "dir/logos/mark.svg");  // relative to the new folder
+  EXPECT_EQ(out["items"][0]["variations"]["wght"], 700.0);
+  EXPECT_EQ(out["items"][0]["line_spacing"], 1.25);
+  Project again = parse_project(out, "/base", "p.json");
+  EXPECT_EQ(again.items[0].svg, it.svg);
+  EXPECT_EQ(again.items[0].variations, it.variations);
+
+  // A text item writes neither key; defaults are the font's own instance and single spacing.
+  Project plain = parse_project(sample_doc(), "/base", "p.json");
+  EXPECT_TRUE(plain.items[0].svg.empty());
+  EXPECT_TRUE(plain.items[0].variations.empty());
+  EXPECT_DOUBLE_EQ(plain.items[0].line_spacing, 1.0);
+  json plain_out = project_to_json(plain, "/base");
+  EXPECT_FALSE(plain_out["items"][0].contains("svg"));
+  EXPECT_FALSE(plain_out["items"][0].contains("variations"));
+}
+
 TEST(Project, TheUnitIsReadAndWritten) {
   json doc = sample_doc();
   doc["unit"] = "in";
@@ -181,6 +214,11 @@ TEST(Project, WrongFieldsAreNamed) {
       {"/items/0/curve/1/position", json::array({1, "a", 3}),
        "items[0].curve[1].position must be [x, y, z]"},
       {"/items/0/font", 7, "items[0].font must be a string"},
+      {"/items/0/svg", 3, "items[0].svg must be a string"},
+      {"/items/0/variations", 700, "items[0].variations must be an object of axis tags"},
+      {"/items/0/variations", json{{"weight", 700}}, "has axis 'weight': axis tags are four"},
+      {"/items/0/variations", json{{"wght", "bold"}}, "items[0].variations.wght must be a finite"},
+      {"/items/0/line_spacing", 0, "items[0].line_spacing must be a positive number"},
       {"/items", json::object(), "items must be an array"},
       {"/mesh", "", "mesh must be a non-empty path"},
       {"/version", "1", "version must be a positive integer"},
