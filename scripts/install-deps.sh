@@ -13,7 +13,7 @@ $SUDO apt-get install -y --no-install-recommends \
   lib3mf-dev \
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  fonts-liberation2 fonts-dejavu-core fonts-urw-base35 fontconfig \
+  fonts-liberation2 fonts-dejavu-core fonts-urw-base35 fonts-inter-variable fontconfig \
   xvfb xauth xdotool python3 python3-xlib libgl1-mesa-dri mesa-utils \
   admesh gnuplot python3-numpy python3-fonttools
 # Node.js + npm run Khronos' glTF-Validator in the export tests. Some images ship their own

@@ -27,6 +27,9 @@ int Font::units_per_em() const { return impl_->units_per_em; }
 double Font::ascender() const { return impl_->ascender; }
 double Font::descender() const { return impl_->descender; }
 double Font::line_height() const { return impl_->line_height; }
+const std::vector<FontAxis>& Font::axes() const { return impl_->axes; }
+const std::vector<FontNamedInstance>& Font::named_instances() const { return impl_->named_instances; }
+const std::vector<FontVariation>& Font::variations() const { return impl_->variations; }
 
 uint32_t Font::glyph_index(char32_t codepoint) const {
   hb_codepoint_t glyph = 0;
@@ -167,7 +170,9 @@ Font load_font_family(const std::string& spec) {
     }
     int index = 0;
     FcPatternGetInteger(c, FC_INDEX, 0, &index);
-    return load_font_file(pattern_string(c, FC_FILE), index & 0xFFFF);  // high bits: named instance
+    // The high 16 bits are the named instance of a variable font (fontconfig lists each
+    // instance as a style: "Inter:bold" is instance "Bold" of the variable Inter).
+    return load_font_file(pattern_string(c, FC_FILE), index & 0xFFFF, index >> 16);
   }
   if (!family_styles.empty()) {
     std::sort(family_styles.begin(), family_styles.end());
@@ -182,7 +187,8 @@ Font load_font_family(const std::string& spec) {
 
 }  // namespace
 
-Font load_font_file(const std::string& path, int face_index) {
+Font load_font_file(const std::string& path, int face_index, int named_instance,
+                    const std::vector<FontVariation>& variations) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::exists(path, ec)) throw FontError("font file '" + path + "' does not exist");
@@ -239,6 +245,17 @@ Font load_font_file(const std::string& path, int face_index) {
   if (impl->ascender <= 0.0) impl->ascender = 0.8;  // broken hhea: keep the documented sign
   if (impl->descender >= 0.0) impl->descender = -0.2;
   if (impl->line_height <= 0.0) impl->line_height = impl->ascender - impl->descender;
+
+  read_variation_axes(*impl);
+  if (named_instance < 0 || size_t(named_instance) > impl->named_instances.size())
+    throw FontError("font file '" + path + "' has " + std::to_string(impl->named_instances.size()) +
+                    " named instance(s); instance " + std::to_string(named_instance) + " does not exist");
+  if (named_instance > 0) {
+    const FontNamedInstance& instance = impl->named_instances[size_t(named_instance) - 1];
+    apply_variations(*impl, instance.coordinates);
+    if (!instance.name.empty()) impl->style = instance.name;
+  }
+  if (!variations.empty()) apply_variations(*impl, variations);
   return Font(std::move(impl));
 }
 
@@ -290,13 +307,38 @@ Font load_font(const std::string& spec) {
   return cache.emplace(spec, font).first->second;
 }
 
+Font load_font(const std::string& spec, const std::vector<FontVariation>& variations) {
+  const Font base = load_font(spec);
+  if (variations.empty()) return base;
+  static std::mutex mutex;
+  static std::map<std::string, Font> cache;
+  const std::string key = spec + "\n" + format_font_variations(variations);
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = cache.find(key); it != cache.end()) return it->second;
+  }
+  // A face of its own: FreeType keeps one set of axis values per face, and the cached base
+  // face must stay at its instance for everyone else.
+  std::vector<FontVariation> values = base.variations();
+  for (const FontVariation& v : variations) {
+    auto it = std::find_if(values.begin(), values.end(), [&](auto& a) { return a.axis == v.axis; });
+    if (it != values.end()) it->value = v.value;
+    else values.push_back(v);  // not an axis of the font: apply_variations names the axes it has
+  }
+  Font font = load_font_file(base.file(), base.face_index(), 0, values);
+  std::lock_guard<std::mutex> lock(mutex);
+  return cache.emplace(key, font).first->second;
+}
+
 std::vector<FontFamily> list_font_families() {
   FcConfig* config = fontconfig();
   PatternPtr all(FcPatternCreate());
-  FcObjectSet* objects = FcObjectSetBuild(FC_FAMILY, FC_STYLE, FC_FILE, FC_INDEX, FC_FONTFORMAT, nullptr);
+  FcObjectSet* objects =
+      FcObjectSetBuild(FC_FAMILY, FC_STYLE, FC_FILE, FC_INDEX, FC_FONTFORMAT, FC_VARIABLE, nullptr);
   std::unique_ptr<FcFontSet, FcFontSetDeleter> set(FcFontList(config, all.get(), objects));
   FcObjectSetDestroy(objects);
-  std::map<std::string, std::vector<std::tuple<std::string, std::string, int>>> by_family;
+  std::map<std::string, std::vector<std::tuple<std::string, std::string, int, int>>> by_family;
+  std::map<std::string, std::vector<std::pair<std::string, int>>> variable_faces;
   for (int i = 0; set && i < set->nfont; ++i) {
     FcPattern* p = set->fonts[i];
     if (!loadable_format(p)) continue;
@@ -304,18 +346,35 @@ std::vector<FontFamily> list_font_families() {
     if (family.empty()) continue;
     int index = 0;
     FcPatternGetInteger(p, FC_INDEX, 0, &index);
-    by_family[family].emplace_back(pattern_string(p, FC_STYLE), pattern_string(p, FC_FILE), index & 0xFFFF);
+    FcBool variable = FcFalse;
+    FcPatternGetBool(p, FC_VARIABLE, 0, &variable);
+    if (variable) {  // the whole design space; its named instances come as their own styles
+      variable_faces[family].emplace_back(pattern_string(p, FC_FILE), index & 0xFFFF);
+      continue;
+    }
+    by_family[family].emplace_back(pattern_string(p, FC_STYLE), pattern_string(p, FC_FILE),
+                                   index & 0xFFFF, index >> 16);
   }
+  for (const auto& [family, faces] : variable_faces) by_family[family];
   std::vector<FontFamily> out;
   for (auto& [family, faces] : by_family) {
     std::sort(faces.begin(), faces.end());
     faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
     FontFamily fam;
     fam.family = family;
-    for (const auto& [style, file, index] : faces) {
+    for (const auto& [style, file, index, instance] : faces) {
       fam.styles.push_back(style);
       fam.files.push_back(file);
       fam.face_indices.push_back(index);
+      fam.named_instances.push_back(instance);
+    }
+    if (auto it = variable_faces.find(family); it != variable_faces.end()) {
+      std::sort(it->second.begin(), it->second.end());
+      it->second.erase(std::unique(it->second.begin(), it->second.end()), it->second.end());
+      for (const auto& [file, index] : it->second) {
+        fam.variable_files.push_back(file);
+        fam.variable_face_indices.push_back(index);
+      }
     }
     out.push_back(std::move(fam));
   }

@@ -9,7 +9,9 @@
 #include <mutex>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
+#include "core/font/font.h"
 #include "core/font/glyph_run.h"
 
 namespace geotext {
@@ -22,6 +24,9 @@ struct FontImpl {
   int face_index = 0;
   int units_per_em = 1000;
   double ascender = 0.8, descender = -0.2, line_height = 1.2;  // em units
+  std::vector<FontAxis> axes;                   // fvar axes (variable fonts), font order
+  std::vector<FontNamedInstance> named_instances;
+  std::vector<FontVariation> variations;        // applied axis values, one per axis
   mutable std::mutex ft_mutex;  // guards `face` and `outlines`: FreeType faces are not thread-safe
   mutable std::unordered_map<uint32_t, GlyphOutline> outlines;  // decomposed once per glyph
 
@@ -34,5 +39,11 @@ struct FontImpl {
     if (library) FT_Done_FreeType(library);
   }
 };
+
+// Reads the fvar axes and named instances of `impl`'s HarfBuzz face (font_variations.cpp).
+void read_variation_axes(FontImpl& impl);
+// Sets the axis values (missing axes keep impl.variations') on both FreeType's face and
+// HarfBuzz's font; FontError for an unknown axis or a value out of range.
+void apply_variations(FontImpl& impl, const std::vector<FontVariation>& values);
 
 }  // namespace geotext

@@ -338,12 +338,13 @@ std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::pa
   return pm;
 }
 
-Font FontCache::get(const std::string& spec) {
+Font FontCache::get(const std::string& spec, const std::vector<FontVariation>& variations) {
+  const std::string key = spec + "\n" + format_font_variations(variations);
   std::lock_guard<std::mutex> lock(mutex_);
-  auto it = fonts_.find(spec);
+  auto it = fonts_.find(key);
   if (it != fonts_.end()) return it->second;
-  Font font = load_font(spec);
-  fonts_.emplace(spec, font);
+  Font font = load_font(spec, variations);
+  fonts_.emplace(key, font);
   return font;
 }
 

@@ -66,7 +66,8 @@ std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::pa
 // Thread-safe.
 class FontCache {
  public:
-  Font get(const std::string& spec);  // load_font(spec) the first time; throws FontError
+  // load_font(spec, variations) the first time; throws FontError
+  Font get(const std::string& spec, const std::vector<FontVariation>& variations = {});
 
  private:
   std::mutex mutex_;

@@ -10,6 +10,43 @@
 namespace geotext::cli {
 namespace {
 
+// The design space of one variable face: its axes and named instances.
+nlohmann::json variable_face_json(const std::string& file, int index) {
+  nlohmann::json v{{"file", file}, {"index", index}};
+  try {
+    const Font font = load_font_file(file, index);
+    v["axes"] = nlohmann::json::array();
+    for (const FontAxis& a : font.axes())
+      v["axes"].push_back({{"tag", a.tag}, {"name", a.name}, {"min", a.min},
+                           {"default", a.default_value}, {"max", a.max}, {"hidden", a.hidden}});
+    v["named_instances"] = nlohmann::json::array();
+    for (const FontNamedInstance& n : font.named_instances()) {
+      nlohmann::json coords = nlohmann::json::object();
+      for (const FontVariation& c : n.coordinates) coords[c.axis] = c.value;
+      v["named_instances"].push_back({{"name", n.name}, {"coordinates", std::move(coords)}});
+    }
+  } catch (const FontError& e) {
+    v["error"] = e.what();
+  }
+  return v;
+}
+
+std::string axes_text(const std::string& file, int index) {
+  try {
+    std::string out;
+    const Font font = load_font_file(file, index);
+    for (const FontAxis& a : font.axes())
+      if (!a.hidden) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s %g..%g", a.tag.c_str(), a.min, a.max);
+        out += (out.empty() ? "" : ", ") + std::string(buf);
+      }
+    return out;
+  } catch (const FontError& e) {
+    return e.what();
+  }
+}
+
 int run_fonts(Args& args) {
   const bool json = args.flag("--json");
   args.finish();
@@ -30,7 +67,13 @@ int run_fonts(Args& args) {
       for (size_t i = 0; i < f.styles.size(); ++i) {
         if (std::find(fam["styles"].begin(), fam["styles"].end(), f.styles[i]) == fam["styles"].end())
           fam["styles"].push_back(f.styles[i]);
-        fam["faces"].push_back({{"style", f.styles[i]}, {"file", f.files[i]}, {"index", f.face_indices[i]}});
+        fam["faces"].push_back({{"style", f.styles[i]}, {"file", f.files[i]}, {"index", f.face_indices[i]},
+                                {"instance", f.named_instances[i]}});
+      }
+      if (!f.variable_files.empty()) {
+        fam["variable"] = nlohmann::json::array();
+        for (size_t i = 0; i < f.variable_files.size(); ++i)
+          fam["variable"].push_back(variable_face_json(f.variable_files[i], f.variable_face_indices[i]));
       }
       out["families"].push_back(std::move(fam));
     }
@@ -41,6 +84,8 @@ int run_fonts(Args& args) {
     std::string styles;
     for (size_t i = 0; i < f.styles.size(); ++i)
       if (i == 0 || f.styles[i] != f.styles[i - 1]) styles += (styles.empty() ? "" : ", ") + f.styles[i];
+    if (!f.variable_files.empty())
+      styles += "; variable: " + axes_text(f.variable_files.front(), f.variable_face_indices.front());
     std::printf("%s%s: %s\n", f.family.c_str(), f.family == default_family ? " (default)" : "", styles.c_str());
   }
   std::printf("%zu families. Use one with --font \"Family\" or \"Family:style\" (e.g. \"Liberation Sans:bold\").\n",
@@ -59,10 +104,13 @@ GEOTEXT_VERB("fonts", "list the installed font families (fontconfig)",
              "  --font \"Liberation Sans:bold\"   a style (bold, italic, style=Bold Italic, ...)\n"
              "  --font path/to/font.ttf         a file; collections take a face index: x.ttc:1\n"
              "The default font is Liberation Sans, falling back to DejaVu Sans.\n"
+             "A variable font lists its axes: set them with --variation wght=700,wdth=80.\n"
              "\n"
              "options:\n"
              "  --json   print {\"default\": family, \"families\": [{\"family\", \"styles\",\n"
-             "           \"faces\": [{\"style\", \"file\", \"index\"}]}]} (see docs/CLI.md)",
+             "           \"faces\": [{\"style\", \"file\", \"index\", \"instance\"}],\n"
+             "           \"variable\": [{\"file\", \"index\", \"axes\", \"named_instances\"}]}]}\n"
+             "           (see docs/CLI.md)",
              &run_fonts);
 
 }  // namespace geotext::cli

@@ -41,14 +41,16 @@ SegmentKind kind_of(const std::string& k) {
 }  // namespace
 
 std::optional<FontReference> read_font_reference(const std::string& font_file, int face_index,
-                                                 const std::vector<uint32_t>& glyph_ids, std::string& why) {
+                                                 const std::vector<uint32_t>& glyph_ids, std::string& why,
+                                                 const std::string& location) {
   static const std::string python = python_with_fonttools();
   if (python.empty()) {
     why = "no python3 with fontTools (Debian: python3-fonttools) to read the font independently";
     return std::nullopt;
   }
-  std::string cmd = "'" + python + "' '" + (source_dir() / "tests/tools/font_outline.py").string() + "' '" +
-                    font_file + "' " + std::to_string(face_index);
+  std::string cmd = "'" + python + "' '" + (source_dir() / "tests/tools/font_outline.py").string() + "' ";
+  if (!location.empty()) cmd += "--location '" + location + "' ";
+  cmd += "'" + font_file + "' " + std::to_string(face_index);
   for (uint32_t id : glyph_ids) cmd += " " + std::to_string(id);
   int status = 0;
   const std::string out = run_capture(cmd, status);

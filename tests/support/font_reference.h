@@ -26,8 +26,10 @@ struct FontReference {
 
 // Reads the outlines of `glyph_ids` from face `face_index` of `font_file`. nullopt when the
 // reader cannot run (no python3 with fontTools), with the reason in `why`.
+// `location`: a variable font's axis values ("wght=700"), "" for its default instance.
 std::optional<FontReference> read_font_reference(const std::string& font_file, int face_index,
-                                                 const std::vector<uint32_t>& glyph_ids, std::string& why);
+                                                 const std::vector<uint32_t>& glyph_ids, std::string& why,
+                                                 const std::string& location = "");
 
 // The largest distance, in em units, between a segment of `ref` (font units, divided by
 // units_per_em) and the segment of `got` (em units) that matches it best: same kind, the same

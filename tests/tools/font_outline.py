@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Glyph outlines read with fontTools, independently of FreeType, for the tests.
 
-    font_outline.py FONT_FILE FACE_INDEX GLYPH_ID [GLYPH_ID ...]
+    font_outline.py [--location AXIS=VALUE,...] FONT_FILE FACE_INDEX GLYPH_ID [GLYPH_ID ...]
 
 prints one JSON object: {"units_per_em": U, "glyphs": {"ID": [CONTOUR, ...]}} where a
 contour is a list of segments {"kind": "line"|"quadratic"|"cubic", "points": [[x, y], ...]}
@@ -10,6 +10,8 @@ points (the midpoint of two consecutive off-curve points) are computed exactly, 
 contour is closed by a line back to its start when it does not end there, and segments
 whose points all equal their start are left out, as the GeoText outline documents
 (docs/CLI.md, outline). Contour direction and starting point are the font's own.
+With --location, a variable font's outlines at those axis values (fontTools' own
+interpolation of the gvar deltas, in user coordinates as `--variation` takes them).
 Exit code 3 when fontTools is not installed.
 """
 import json
@@ -78,9 +80,16 @@ def contours_of(recording):
 
 
 def main():
-    path, face, ids = sys.argv[1], int(sys.argv[2]), [int(a) for a in sys.argv[3:]]
+    args = sys.argv[1:]
+    location = {}
+    if args and args[0] == "--location":
+        for part in args[1].split(","):
+            tag, value = part.split("=")
+            location[tag] = float(value)
+        args = args[2:]
+    path, face, ids = args[0], int(args[1]), [int(a) for a in args[2:]]
     font = TTFont(path, fontNumber=face, lazy=True)
-    glyph_set = font.getGlyphSet()
+    glyph_set = font.getGlyphSet(location=location) if location else font.getGlyphSet()
     out = {"units_per_em": font["head"].unitsPerEm, "glyphs": {}}
     for gid in ids:
         pen = DecomposingRecordingPen(glyph_set)
