@@ -43,14 +43,26 @@ struct ShapedGlyph {
   Vec2 pen{0.0};           // glyph origin in em units along the line (x grows in reading order on screen, left to right)
   Vec2 advance{0.0};       // em units
   GlyphOutline outline;    // in em units relative to the glyph origin
+  int line = 0;            // the line of the text it is on (GlyphRun::lines)
+};
+
+// One line of a text with newlines: its glyphs are glyphs[first_glyph, first_glyph + count),
+// pens measured from the line's own start (x = 0), in the line's visual order.
+struct TextLine {
+  int first_glyph = 0;
+  int glyph_count = 0;
+  double width = 0.0;          // total advance, em units
+  bool right_to_left = false;  // the line's paragraph direction
 };
 
 struct GlyphRun {
-  std::vector<ShapedGlyph> glyphs;  // in visual order, left to right
-  double width = 0.0;               // total advance, em units
+  std::vector<ShapedGlyph> glyphs;  // line by line, each line in visual order, left to right
+  std::vector<TextLine> lines;      // one per line of the text (one for text without newlines)
+  double width = 0.0;               // total advance of the widest line, em units
   double ascender = 0.0;            // em units, > 0
   double descender = 0.0;           // em units, < 0
-  bool right_to_left = false;       // the run's direction as shaped
+  double line_height = 0.0;         // the font's baseline-to-baseline distance, em units
+  bool right_to_left = false;       // the first line's direction as shaped
   std::string font_family;          // as resolved
   std::string font_file;            // the file that was loaded
   std::vector<std::string> missing; // characters the font has no glyph for (UTF-8)

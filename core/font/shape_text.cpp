@@ -105,7 +105,10 @@ std::vector<TextRun> bidi_runs(const std::u32string& chars, const std::vector<si
 
 }  // namespace
 
-GlyphRun shape_text(const Font& font, std::string_view utf8, const ShapeOptions& opt) {
+namespace {
+
+// One line (paragraph) of the text; clusters are byte offsets into `utf8`, the line.
+GlyphRun shape_line(const Font& font, std::string_view utf8, const ShapeOptions& opt) {
   const std::u32string chars = decode_utf8(utf8, "text");
   std::vector<size_t> bytes;  // where each character starts
   for (size_t i = 0, at = 0; i < chars.size(); at += encode_utf8(chars[i]).size(), ++i) bytes.push_back(at);
@@ -207,6 +210,44 @@ GlyphRun shape_text(const Font& font, std::string_view utf8, const ShapeOptions&
     }
   }
   run.width = cursor.x;
+  return run;
+}
+
+}  // namespace
+
+GlyphRun shape_text(const Font& font, std::string_view utf8, const ShapeOptions& opt) {
+  decode_utf8(utf8, "text");  // invalid UTF-8 is named by its offset in the whole text
+  GlyphRun run;
+  run.ascender = font.ascender();
+  run.descender = font.descender();
+  run.line_height = font.line_height();
+  run.font_family = font.family();
+  run.font_file = font.file();
+  // Each line is a paragraph of its own (UAX #9 P1: a paragraph separator ends it), shaped
+  // and ordered apart; "\r\n" counts as one break.
+  for (size_t begin = 0; begin <= utf8.size();) {
+    size_t end = std::min(utf8.find('\n', begin), utf8.size());
+    const size_t next = end + 1;
+    if (end > begin && utf8[end - 1] == '\r') --end;
+    GlyphRun line = shape_line(font, utf8.substr(begin, end - begin), opt);
+    TextLine info;
+    info.first_glyph = int(run.glyphs.size());
+    info.glyph_count = int(line.glyphs.size());
+    info.width = line.width;
+    info.right_to_left = line.right_to_left;
+    for (ShapedGlyph& g : line.glyphs) {
+      g.cluster += uint32_t(begin);
+      g.line = int(run.lines.size());
+      run.glyphs.push_back(std::move(g));
+    }
+    for (std::string& m : line.missing)
+      if (std::find(run.missing.begin(), run.missing.end(), m) == run.missing.end())
+        run.missing.push_back(std::move(m));
+    if (run.lines.empty()) run.right_to_left = line.right_to_left;
+    run.width = std::max(run.width, line.width);
+    run.lines.push_back(info);
+    begin = next;
+  }
 
   if (!run.missing.empty() && !opt.allow_missing) {
     const std::string& first = run.missing.front();

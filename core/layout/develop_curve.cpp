@@ -35,6 +35,27 @@ DevelopedFrame frame_on_segment(const CurveDevelopment& dev, int i, double s) {
   return f;
 }
 
+// sigma on [s.front(), s.back()], linear between breakpoints, slope 1 beyond them (theta
+// constant past the last midpoint of an open curve).
+double parallel_arc_in_loop(const CurveParallel& p, double s) {
+  if (s <= p.s.front()) return p.sigma.front() + (s - p.s.front());
+  if (s >= p.s.back()) return p.sigma.back() + (s - p.s.back());
+  const size_t k = size_t(std::upper_bound(p.s.begin(), p.s.end(), s) - p.s.begin());
+  const double t = (s - p.s[k - 1]) / (p.s[k] - p.s[k - 1]);
+  return p.sigma[k - 1] + t * (p.sigma[k] - p.sigma[k - 1]);
+}
+
+double parallel_inverse_in_loop(const CurveParallel& p, double sigma) {
+  if (sigma <= p.sigma.front()) return p.s.front() + (sigma - p.sigma.front());
+  if (sigma >= p.sigma.back()) return p.s.back() + (sigma - p.sigma.back());
+  // sigma increases along a parallel without cusps; past a cusp this finds one of the
+  // places, and the layout's fold test judges the glyph there.
+  const size_t k = size_t(std::upper_bound(p.sigma.begin(), p.sigma.end(), sigma) - p.sigma.begin());
+  const double d = p.sigma[k] - p.sigma[k - 1];
+  const double t = d > 0.0 ? (sigma - p.sigma[k - 1]) / d : 0.0;
+  return p.s[k - 1] + t * (p.s[k] - p.s[k - 1]);
+}
+
 }  // namespace
 
 CurveDevelopment develop_curve(const MeshGeometry& geom, const PlacementCurve& curve) {
@@ -127,6 +148,65 @@ DevelopedFrame developed_frame(const CurveDevelopment& dev, double s) {
     return f;
   }
   return frame_on_segment(dev, segment_at(dev, s), s);
+}
+
+CurveParallel make_parallel(const CurveDevelopment& dev, double offset) {
+  CurveParallel p;
+  p.offset = offset;
+  p.length = dev.length;
+  p.closed = dev.closed;
+  const int count = static_cast<int>(dev.angle.size());
+  // theta at the midpoint of every segment with a length; sigma is linear between them.
+  std::vector<double> mid_s, mid_theta;
+  for (int i = 0; i < count; ++i)
+    if (dev.arc[i + 1] > dev.arc[i]) {
+      mid_s.push_back(0.5 * (dev.arc[i] + dev.arc[i + 1]));
+      mid_theta.push_back(dev.angle[i]);
+    }
+  if (mid_s.empty()) {
+    mid_s.push_back(0.0);
+    mid_theta.push_back(count ? dev.angle[0] : 0.0);
+  }
+  if (dev.closed) {
+    // One loop from s = 0 to s = length: theta across the seam runs from the last midpoint
+    // to the first one a loop later (loop_turn further on).
+    const double first_s = mid_s.front() + dev.length, first_theta = mid_theta.front() + dev.loop_turn;
+    const double last_s = mid_s.back(), last_theta = mid_theta.back();
+    const double t = first_s > last_s ? (dev.length - last_s) / (first_s - last_s) : 0.0;
+    const double seam_theta = last_theta + t * (first_theta - last_theta);
+    mid_s.insert(mid_s.begin(), 0.0);
+    mid_theta.insert(mid_theta.begin(), seam_theta - dev.loop_turn);
+    mid_s.push_back(dev.length);
+    mid_theta.push_back(seam_theta);
+  }
+  const double theta0 = mid_theta.front();
+  for (size_t k = 0; k < mid_s.size(); ++k) {
+    p.s.push_back(mid_s[k]);
+    p.sigma.push_back(mid_s[k] - offset * (mid_theta[k] - theta0));
+  }
+  p.loop_sigma = dev.length - offset * dev.loop_turn;
+  return p;
+}
+
+double parallel_arc(const CurveParallel& p, double s) {
+  if (p.closed && p.length > 0.0) {
+    const double loops = std::floor(s / p.length);
+    return loops * p.loop_sigma + parallel_arc_in_loop(p, s - loops * p.length);
+  }
+  return parallel_arc_in_loop(p, s);
+}
+
+double parallel_inverse(const CurveParallel& p, double sigma) {
+  if (p.closed && p.length > 0.0 && p.loop_sigma > 0.0) {
+    const double loops = std::floor((sigma - p.sigma.front()) / p.loop_sigma);
+    return loops * p.length + parallel_inverse_in_loop(p, sigma - loops * p.loop_sigma);
+  }
+  return parallel_inverse_in_loop(p, sigma);
+}
+
+double along_parallel(const CurveParallel* p, double s, double x) {
+  if (!p || p->offset == 0.0) return s + x;
+  return parallel_inverse(*p, parallel_arc(*p, s) + x);
 }
 
 }  // namespace geotext

@@ -56,7 +56,8 @@ std::vector<Vec2> local_chart(const GlyphBox& b) {
 }  // namespace
 
 GlyphBox make_glyph_box(const CurveDevelopment& dev, const GlyphMapping& map, Mapping mapping, double s,
-                        double scale, Vec2 em_min, Vec2 em_max, double x_lo, double x_hi) {
+                        double scale, Vec2 em_min, Vec2 em_max, double x_lo, double x_hi,
+                        const CurveParallel* line) {
   GlyphBox b;
   b.mapping = mapping;
   b.s = s;
@@ -96,7 +97,7 @@ GlyphBox make_glyph_box(const CurveDevelopment& dev, const GlyphMapping& map, Ma
     if (mapping == Mapping::Static) {
       pts.push_back(od.position + od.T * q.x + od.N * q.y);
     } else {
-      const DevelopedFrame f = q.x == 0.0 ? od : developed_frame(dev, s + q.x);
+      const DevelopedFrame f = q.x == 0.0 ? od : developed_frame(dev, along_parallel(line, s, q.x));
       pts.push_back(f.position + f.N * q.y);
     }
   }

@@ -34,9 +34,10 @@ struct GlyphBox {
 };
 
 // The box of a mapped glyph whose ink spans `em_min`..`em_max` (em units, from the origin),
-// x clipped to [x_lo, x_hi] (em; the flat layout's trims).
+// x clipped to [x_lo, x_hi] (em; the flat layout's trims). `line` as for map_glyph.
 GlyphBox make_glyph_box(const CurveDevelopment& dev, const GlyphMapping& map, Mapping mapping, double s,
-                        double scale, Vec2 em_min, Vec2 em_max, double x_lo, double x_hi);
+                        double scale, Vec2 em_min, Vec2 em_max, double x_lo, double x_hi,
+                        const CurveParallel* line = nullptr);
 
 struct BoxTestContext {
   const MeshGeometry& geom;

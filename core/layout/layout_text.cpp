@@ -29,7 +29,9 @@ constexpr double kFontTurnback = -0.8;
 constexpr double kTurnbackChord = 0.005;
 
 struct GlyphState {
-  GlyphSkeleton sk;
+  GlyphSkeleton sk;      // em units; y includes the line's offset below the curve
+  int line = 0;          // the text line it is on (GlyphRun::lines)
+  const CurveParallel* parallel = nullptr;  // that line's baseline; null on the curve itself
   double line_x = 0.0;   // pen x along the line, em units, spacing included
   double base_s = 0.0;   // origin arc length before shifts
   double s = 0.0;        // current origin arc length
@@ -126,39 +128,114 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
   if (!opt.fit && !(opt.size > 0)) throw InputError("text size must be positive, got " + format_number(opt.size));
   if (!(opt.start >= 0)) throw InputError("start must be >= 0, got " + format_number(opt.start));
   if (curve.segment_count() < 1 || !(curve.length > 0)) throw InputError("the placement curve has no length");
+  if (!(opt.line_spacing > 0)) throw InputError("line spacing must be positive, got " + format_number(opt.line_spacing));
   const double L = curve.length;
   const int n = static_cast<int>(run.glyphs.size());
+  const CurveDevelopment dev = develop_curve(geom, curve);
 
-  std::vector<GlyphState> gs(n);
-  for (int k = 0; k < n; ++k) {
-    gs[k].sk = make_glyph_skeleton(run.glyphs[k]);
-    gs[k].line_x = run.glyphs[k].pen.x + k * opt.spacing;
+  // The lines: a run shaped from text without newlines (or made by hand) is one line.
+  std::vector<TextLine> lines = run.lines;
+  if (lines.empty()) lines.push_back({0, n, run.width, run.right_to_left});
+  int covered = 0;
+  for (const TextLine& l : lines) {
+    GEOTEXT_ASSERT(l.first_glyph == covered && l.glyph_count >= 0, "layout_text: lines must cover the glyphs in order");
+    covered += l.glyph_count;
   }
-  const double width_em = std::max(run.width + (n - 1) * opt.spacing,
-                                   gs.back().line_x + run.glyphs.back().advance.x);
+  GEOTEXT_ASSERT(covered == n, "layout_text: lines must cover every glyph");
+  // Line i's baseline lies i line heights below the curve (against nu), on the curve's parallel.
+  const double line_height = (run.line_height > 0 ? run.line_height : run.ascender - run.descender) * opt.line_spacing;
+  const int line_count = static_cast<int>(lines.size());
+  std::vector<double> line_width(line_count, 0.0), line_y(line_count, 0.0);
+  std::vector<GlyphState> gs(n);
+  for (int li = 0; li < line_count; ++li) {
+    const TextLine& l = lines[li];
+    line_y[li] = -li * line_height;
+    line_width[li] = l.glyph_count ? l.width + (l.glyph_count - 1) * opt.spacing : 0.0;
+    for (int i = 0; i < l.glyph_count; ++i) {
+      const int k = l.first_glyph + i;
+      GlyphState& g = gs[k];
+      g.sk = make_glyph_skeleton(run.glyphs[k]);
+      for (Vec2& p : g.sk.em) p.y += line_y[li];
+      g.sk.min.y += line_y[li];
+      g.sk.max.y += line_y[li];
+      g.line = li;
+      g.line_x = run.glyphs[k].pen.x + i * opt.spacing;
+      line_width[li] = std::max(line_width[li], g.line_x + run.glyphs[k].advance.x);
+    }
+  }
+  const double width_em = *std::max_element(line_width.begin(), line_width.end());
   if (!(width_em > 0)) throw InputError("the text has no width (every glyph has zero advance)");
 
+  // How much longer than the curve (per unit of scale) each line's parallel is over [a, b]:
+  // sigma(b) - sigma(a) = (b - a) - y * scale * (theta(b) - theta(a)).
+  const CurveParallel unit_parallel = make_parallel(dev, 1.0);
+  auto turning = [&](double a, double b) {  // theta(b) - theta(a)
+    return (b - parallel_arc(unit_parallel, b)) - (a - parallel_arc(unit_parallel, a));
+  };
   double scale = opt.size;
   if (opt.fit) {
     const double avail = curve.closed ? L : L - opt.start;
     if (!(avail > 0))
       throw InputError("start " + format_number(opt.start) + " is beyond the curve's end (length " + format_number(L) + ")");
     scale = avail / width_em;
+    // A further line on the outside of a bend has more room, inside less: each line fits
+    // its own parallel, w * scale <= avail - y * scale * turning.
+    const double turn = curve.closed ? dev.loop_turn : turning(opt.start, L);
+    for (int li = 1; li < line_count; ++li) {
+      const double need = line_width[li] + line_y[li] * turn;
+      if (need > 0) scale = std::min(scale, avail / need);
+    }
   }
-  const double text_len = width_em * scale;
-  Align align = opt.align;
-  if (run.right_to_left && align != Align::Center) align = align == Align::Start ? Align::End : Align::Start;
-  double s0 = align == Align::Start ? opt.start
-              : align == Align::End ? L - opt.start - text_len
-                                    : 0.5 * (L - text_len) + opt.start;
-  if (opt.fit) s0 = opt.start;  // the text spans [start, end]
+  std::vector<CurveParallel> parallels(line_count);
+  for (int li = 1; li < line_count; ++li) parallels[li] = make_parallel(dev, line_y[li] * scale);
+
+  // Where each line starts along its own baseline (line 0: the curve), aligned in its
+  // reading order; every line must fit on its parallel.
+  std::vector<double> line_start(line_count, 0.0);
+  double s0 = 0.0, text_len = 0.0;
+  for (int li = 0; li < line_count; ++li) {
+    const double len = line_width[li] * scale;
+    Align align = opt.align;
+    // One line reads as the run does (its flag may be set by hand); several, each its own way.
+    const bool rtl = line_count == 1 ? run.right_to_left : lines[li].right_to_left;
+    if (rtl && align != Align::Center) align = align == Align::Start ? Align::End : Align::Start;
+    if (li == 0) {
+      text_len = len;
+      s0 = align == Align::Start ? opt.start
+           : align == Align::End ? L - opt.start - len
+                                 : 0.5 * (L - len) + opt.start;
+      if (opt.fit)  // the text spans [start, end]; with several lines the widest one does
+        s0 = line_count == 1 || curve.closed || align == Align::Start ? opt.start
+             : align == Align::End                    ? L - len
+                                                      : 0.5 * (opt.start + L - len);
+      const double slack = 1e-9 * std::max(L, len);
+      if (len > L + slack || (!curve.closed && (s0 < -slack || s0 + len > L + slack))) {
+        const double missing = curve.closed ? len - L : std::max(-s0, 0.0) + std::max(s0 + len - L, 0.0);
+        throw InputError("the text needs " + format_number(len) + " of curve but the curve is " + format_number(L) + " long" +
+                         (opt.start > 0 ? " (start " + format_number(opt.start) + ")" : std::string()) + ": " +
+                         format_number(missing) + " of curve is missing; lengthen the curve, lower the size, or use --fit");
+      }
+      line_start[0] = s0;
+      continue;
+    }
+    const CurveParallel& par = parallels[li];
+    const double lo = parallel_arc(par, 0.0), hi = curve.closed ? lo + par.loop_sigma : parallel_arc(par, L);
+    // As line 0: `start` in from the aligned end; with fit, the lines share [start, end].
+    const double a = opt.fit ? parallel_arc(par, opt.start) : lo, shift = opt.fit ? 0.0 : opt.start;
+    const double start = align == Align::Start ? a + shift
+                         : align == Align::End ? hi - shift - len
+                                               : 0.5 * (a + hi - len) + shift;
+    const double slack = 1e-9 * std::max(hi - lo, len);
+    if (len > hi - lo + slack || (!curve.closed && (start < lo - slack || start + len > hi + slack))) {
+      const double missing = curve.closed ? len - (hi - lo) : std::max(lo - start, 0.0) + std::max(start + len - hi, 0.0);
+      throw InputError("line " + std::to_string(li + 1) + " of the text needs " + format_number(len) +
+                       " along its baseline but that parallel of the curve is " + format_number(hi - lo) +
+                       " long: " + format_number(missing) +
+                       " is missing; lengthen the curve, lower the size or the line spacing, or use --fit");
+    }
+    line_start[li] = start;
+  }
   const double slack = 1e-9 * std::max(L, text_len);
-  if (text_len > L + slack || (!curve.closed && (s0 < -slack || s0 + text_len > L + slack))) {
-    const double missing = curve.closed ? text_len - L : std::max(-s0, 0.0) + std::max(s0 + text_len - L, 0.0);
-    throw InputError("the text needs " + format_number(text_len) + " of curve but the curve is " + format_number(L) + " long" +
-                     (opt.start > 0 ? " (start " + format_number(opt.start) + ")" : std::string()) + ": " + format_number(missing) +
-                     " of curve is missing; lengthen the curve, lower the size, or use --fit");
-  }
 
   MappedText out;
   out.scale = scale;
@@ -174,7 +251,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
   for (int j = 0; j < n; ++j)
     for (int k = j + 1; k < n; ++k) {
       const auto &a = gs[j], &b = gs[k];
-      if (a.sk.empty() || b.sk.empty()) continue;
+      if (a.sk.empty() || b.sk.empty() || a.line != b.line) continue;  // other lines' pens are not comparable
       const double ahi = a.line_x + a.sk.max.x, blo = b.line_x + b.sk.min.x;
       const bool x_overlap = ahi > blo && b.line_x + b.sk.max.x > a.line_x + a.sk.min.x;
       const bool y_overlap = a.sk.max.y > b.sk.min.y && b.sk.max.y > a.sk.min.y;
@@ -184,12 +261,12 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
       gs[k].trim_lo = std::max(gs[k].trim_lo, mid - b.line_x);
     }
 
-  const CurveDevelopment dev = develop_curve(geom, curve);
   auto map_at = [&](GlyphState& g, double s) {
-    g.map = map_glyph(geom, curve, dev, g.sk, opt.mapping, scale, s);
+    g.map = map_glyph(geom, curve, dev, g.sk, opt.mapping, scale, s, g.parallel);
     tm.traces += g.map.traces;
     g.s = s;
-    g.box = make_glyph_box(dev, g.map, opt.mapping, s, scale, g.sk.min, g.sk.max, g.trim_lo, g.trim_hi);
+    g.box = make_glyph_box(dev, g.map, opt.mapping, s, scale, g.sk.min, g.sk.max, g.trim_lo, g.trim_hi,
+                           g.parallel);
   };
   auto folds = [&](const GlyphState& g) {
     if (g.sk.empty()) return false;
@@ -227,7 +304,14 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     const ShapedGlyph& sg = run.glyphs[k];
     mg.text = sg.text;
     mg.glyph_id = sg.glyph_id;
-    g.base_s = s0 + g.line_x * scale;
+    mg.line = g.line;
+    if (k > 0 && g.line != gs[k - 1].line) carry = 0.0;  // each line keeps its own spacing
+    if (g.line == 0) {
+      g.base_s = s0 + g.line_x * scale;
+    } else {
+      g.parallel = &parallels[g.line];
+      g.base_s = parallel_inverse(*g.parallel, line_start[g.line] + g.line_x * scale);
+    }
     if (!g.sk.empty()) {
       std::vector<Vec2> em_scaled(g.sk.em.size());
       for (size_t i = 0; i < em_scaled.size(); ++i) em_scaled[i] = g.sk.em[i] * scale;

@@ -27,6 +27,10 @@ struct LayoutOptions {
   double start = 0.0;                // arc-length offset (mesh units) from the aligned end, >= 0
   Align align = Align::Start;        // in reading order: for a right-to-left run, start is the curve's end
   double spacing = 0.0;              // extra advance between consecutive glyphs, em units
+  // Lines of a multi-line run (GlyphRun::lines) are this many font line heights apart; line
+  // i's baseline is the curve's parallel i line heights below it (against N), and each line
+  // is aligned along its own baseline.
+  double line_spacing = 1.0;
   int samples = 4;                   // de Casteljau samples per quadratic / cubic outline segment
   // Shift a glyph along the curve where it folds: for the dynamic mapping the paper's test in
   // the curve's development (§4.1); for both, outlines that cross on the surface or turn

@@ -92,7 +92,8 @@ ExtendedFrame frame_at(const MeshGeometry& geom, const PlacementCurve& curve, do
 }
 
 GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve, const CurveDevelopment& dev,
-                       const GlyphSkeleton& sk, Mapping mapping, double scale, double s_origin) {
+                       const GlyphSkeleton& sk, Mapping mapping, double scale, double s_origin,
+                       const CurveParallel* line) {
   GlyphMapping gm;
   gm.origin = frame_at(geom, curve, s_origin);
   gm.chart_origin = developed_frame(dev, s_origin);
@@ -111,12 +112,13 @@ GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve, co
       t = trace(geom, o.point, o.T_face * q.x + o.N_face * q.y);
       gm.chart[i] = od.position + od.T * q.x + od.N * q.y;
     } else {
-      const ExtendedFrame f = q.x == 0.0 ? gm.origin : frame_at(geom, curve, s_origin + q.x);
+      const double sx = along_parallel(line, s_origin, q.x);
+      const ExtendedFrame f = q.x == 0.0 ? gm.origin : frame_at(geom, curve, sx);
       t = trace(geom, f.frame.point, f.frame.N_face * q.y);
       t.hit_boundary = t.hit_boundary || f.hit_boundary;
       t.stopped = t.stopped || f.trace_stopped;
       gm.max_h_kappa = std::max(gm.max_h_kappa, q.y * f.frame.kappa_g);
-      const DevelopedFrame fd = q.x == 0.0 ? od : developed_frame(dev, s_origin + q.x);
+      const DevelopedFrame fd = q.x == 0.0 ? od : developed_frame(dev, sx);
       gm.chart[i] = fd.position + fd.N * q.y;
     }
     if (q.x != 0.0 || q.y != 0.0) ++gm.traces;

@@ -52,8 +52,11 @@ struct GlyphMapping {
   int traces = 0;                     // straightest geodesics traced
 };
 // Maps every skeleton point of a glyph whose origin is at arc length s_origin, and places it
-// in `dev`, the development of `curve`.
+// in `dev`, the development of `curve`. `line`: the glyph is on a further line of the text,
+// whose baseline is that parallel of the curve; the dynamic mapping then measures x along
+// it, so the line's letters keep their width (null: x along the curve itself).
 GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve, const CurveDevelopment& dev,
-                       const GlyphSkeleton& skeleton, Mapping mapping, double scale, double s_origin);
+                       const GlyphSkeleton& skeleton, Mapping mapping, double scale, double s_origin,
+                       const CurveParallel* line = nullptr);
 
 }  // namespace geotext

@@ -33,6 +33,7 @@ struct MappedGlyph {
   std::vector<MappedContour> contours;       // closed outlines of this glyph
   // Added by core/layout: how the glyph got where it is, and what went wrong.
   unsigned glyph_id = 0;                 // glyph index in the font
+  int line = 0;                          // the text line it is on (0: on the curve)
   double self_intersection_shift = 0.0;  // this glyph's own shift for self-intersection (dynamic)
   double collision_shift = 0.0;          // this glyph's own shift for collisions
   bool hit_boundary = false;             // some trace of this glyph stopped at a mesh boundary

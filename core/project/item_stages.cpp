@@ -66,7 +66,7 @@ ItemCurve make_item_curve(const PipelineMesh& mesh, const ProjectItem& item, con
 }
 
 GlyphRun shape_item(FontCache& fonts, const ProjectItem& item, const ShapeOptions& options) {
-  return shape_text(fonts.get(item.font), item.text, options);
+  return shape_text(fonts.get(item.font, item.variations), item.text, options);
 }
 
 MappedText layout_item(const PipelineMesh& mesh, const ProjectItem& item,
@@ -83,6 +83,7 @@ LayoutOptions layout_options(const ProjectItem& item) {
   o.align = item.align;
   o.spacing = item.spacing;
   o.samples = item.samples;
+  o.line_spacing = item.line_spacing;
   return o;
 }
 

@@ -27,6 +27,7 @@ json outlines_to_json(const MeshGeometry& geom, const MappedText& text) {
     glyphs.push_back({{"text", g.text},
                       {"origin", point_json(geom, g.origin)},
                       {"frame", {{"T", vec3_json(g.T)}, {"N", vec3_json(g.N)}, {"n", vec3_json(g.n)}}},
+                      {"line", g.line},
                       {"start", g.start_s},
                       {"shift", g.shift},
                       {"box", std::move(box)},

@@ -26,6 +26,8 @@ bounding-box diagonal is an error.
   --curve "X,Y,Z;..."     two or more points on the surface, in order
   --font F                family[:style] ("Liberation Sans:bold") or a font file
                           (default Liberation Sans, else DejaVu Sans)
+  --variation V           variable-font axis values, e.g. wght=700,wdth=80 (the
+                          axes of each font: `geotext fonts`)
   --size H                em height in mesh units (default 1)
   --fit                   choose the size so the text spans the curve (needs --offset)
   --mapping static|dynamic  one frame per glyph, or each point from its own curve
@@ -36,6 +38,8 @@ bounding-box diagonal is an error.
   --start S               arc length where the text starts (default 0)
   --align start|center|end  where on the curve the text sits (default start)
   --spacing K             extra letter spacing, em units (default 0)
+  --line-spacing F        lines of a text with newlines (--text $'one\ntwo'), F font
+                          line heights apart, each below the one before (default 1)
   --samples N             samples per outline curve segment (default 4)
   --normal-mode smooth|vertex|average  the offset direction field: normals smoothed
                           at the scale of the offset (default; never folds on noisy
@@ -71,12 +75,15 @@ int run_emboss(Args& args) {
   item.text = args.required("--text");
   const std::string curve_text = args.required("--curve");
   item.font = args.value("--font").value_or("");
+  if (auto v = args.value("--variation")) item.variations = parse_font_variations(*v);
   auto size = args.number("--size");
   item.fit = args.flag("--fit");
   if (size && item.fit) throw InputError("emboss: give either --size or --fit, not both");
   item.size = size.value_or(1.0);
   if (!(item.size > 0.0)) throw InputError("emboss: --size must be a positive number");
   if (auto m = args.value("--mapping")) item.mapping = parse_mapping(*m);
+  if (auto ls = args.number("--line-spacing")) item.line_spacing = *ls;
+  if (!(item.line_spacing > 0.0)) throw InputError("emboss: --line-spacing must be a positive number");
   auto offset = args.number("--offset");
   if (item.fit && !offset)
     throw InputError("emboss: --fit needs an explicit --offset (the size is not known before)");

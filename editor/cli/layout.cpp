@@ -33,12 +33,15 @@ int run_layout(Args& args) {
   const std::string text = args.required("--text");
   const std::string curve_text = args.required("--curve");
   const std::string font_spec = args.value("--font").value_or("");
+  std::vector<FontVariation> variations;
+  if (auto v = args.value("--variation")) variations = parse_font_variations(*v);
   const std::optional<double> size = args.number("--size");
   const bool fit = args.flag("--fit");
   const std::string mapping = args.value("--mapping").value_or("static");
   const double start = args.number("--start", 0.0);
   const std::string align = args.value("--align").value_or("start");
   const double spacing = args.number("--spacing", 0.0);
+  const double line_spacing = args.number("--line-spacing", 1.0);
   const int samples = args.integer("--samples", LayoutOptions{}.samples);
   const bool closed = args.flag("--closed");
   const std::string outlines_path = args.required("--outlines");
@@ -49,12 +52,14 @@ int run_layout(Args& args) {
   ProjectItem item;
   item.text = text;
   item.font = font_spec;
+  item.variations = variations;
   item.fit = fit || !size;
   if (size) item.size = *size;
   item.mapping = parse_mapping(mapping);
   item.align = parse_align(align);
   item.start = start;
   item.spacing = spacing;
+  item.line_spacing = line_spacing;
   item.samples = samples;
   item.closed = closed;
   if (text.empty()) throw InputError("--text is empty");
@@ -79,7 +84,7 @@ int run_layout(Args& args) {
   const auto front = update_item_front(*pm, item, fonts, front_opt);
   if (front->failure) std::rethrow_exception(front->failure);
   GEOTEXT_ASSERT(front->complete(), "the layout verb's front half ran every stage");
-  const Font font = fonts.get(font_spec);
+  const Font font = fonts.get(font_spec, variations);
   const ItemCurve& ic = *front->curve;
   const SnapCurveResult& snapped = ic.snapped;
   const double shape_ms = front->shape_ms;
@@ -92,6 +97,11 @@ int run_layout(Args& args) {
   json outlines = outlines_to_json(geom, mt);
   outlines["text"] = text;
   outlines["font"] = {{"family", font.family()}, {"style", font.style()}, {"file", font.file()}};
+  if (!item.variations.empty()) {
+    json v = json::object();
+    for (const FontVariation& a : font.variations()) v[a.axis] = a.value;
+    outlines["font"]["variations"] = std::move(v);
+  }
   outlines["mapping"] = to_string(item.mapping);
   outlines["start_s"] = mt.start_s;
   outlines["text_length"] = mt.text_length;
@@ -142,7 +152,7 @@ int run_layout(Args& args) {
 GEOTEXT_VERB("layout", "lay text out on the surface along a curve and write the outlines",
              "usage: geotext layout --mesh M --text T --curve \"X,Y,Z;X,Y,Z;...\" [--font F]\n"
              "         [--size H | --fit] [--mapping static|dynamic] [--start S]\n"
-             "         [--align start|center|end] [--spacing K] [--samples N] [--closed]\n"
+             "         [--align start|center|end] [--spacing K] [--line-spacing F] [--samples N] [--closed]\n"
              "         --outlines OUT.json [--report R.json]\n"
              "\n"
              "Maps the glyph outlines of T onto the mesh along the placement curve through the points\n"
@@ -152,6 +162,7 @@ GEOTEXT_VERB("layout", "lay text out on the surface along a curve and write the 
              "  --text T          the text (UTF-8; right-to-left scripts are shaped right to left)\n"
              "  --curve P         curve points \"X,Y,Z;X,Y,Z;...\" (at least 2)\n"
              "  --font F          family[:style] or a .ttf/.otf file (default Liberation Sans)\n"
+             "  --variation V     variable-font axes, e.g. wght=700,wdth=80\n"
              "  --size H          em height in mesh units\n"
              "  --fit             choose the size so the text spans the curve from --start to its end\n"
              "                    (the default when --size is not given)\n"
@@ -160,6 +171,7 @@ GEOTEXT_VERB("layout", "lay text out on the surface along a curve and write the 
              "  --start S         arc-length offset from the aligned end, mesh units (default 0)\n"
              "  --align A         start, center or end along the curve, in reading order (default start)\n"
              "  --spacing K       extra space between glyphs, em units (default 0)\n"
+             "  --line-spacing F  lines of a text with newlines, F line heights apart (default 1)\n"
              "  --samples N       geodesic Bezier samples per outline curve segment (default 4)\n"
              "  --closed          the curve is a loop\n"
              "  --outlines OUT    write the mapped outlines as JSON (keys in docs/CLI.md, \"layout\")\n"

@@ -30,14 +30,24 @@ nlohmann::json run_json(const std::string& text, const Font& font, const GlyphRu
   out["text"] = text;
   out["font"] = {{"family", font.family()}, {"style", font.style()}, {"file", font.file()},
                  {"face_index", font.face_index()}, {"units_per_em", font.units_per_em()}};
+  if (!font.variations().empty()) {
+    nlohmann::json v = nlohmann::json::object();
+    for (const FontVariation& a : font.variations()) v[a.axis] = a.value;
+    out["font"]["variations"] = std::move(v);
+  }
   out["right_to_left"] = run.right_to_left;
   out["width"] = run.width;
   out["ascender"] = run.ascender;
   out["descender"] = run.descender;
+  out["line_height"] = run.line_height;
+  out["lines"] = nlohmann::json::array();
+  for (const TextLine& l : run.lines)
+    out["lines"].push_back({{"first_glyph", l.first_glyph}, {"glyph_count", l.glyph_count},
+                            {"width", l.width}, {"right_to_left", l.right_to_left}});
   out["missing"] = run.missing;
   out["glyphs"] = nlohmann::json::array();
   for (const ShapedGlyph& g : run.glyphs) {
-    nlohmann::json jg{{"glyph_id", g.glyph_id}, {"cluster", g.cluster}, {"text", g.text},
+    nlohmann::json jg{{"glyph_id", g.glyph_id}, {"cluster", g.cluster}, {"text", g.text}, {"line", g.line},
                       {"pen", point(g.pen)}, {"advance", point(g.advance)},
                       {"bbox", {{"min", point(g.outline.min)}, {"max", point(g.outline.max)}}},
                       {"contours", nlohmann::json::array()}};
@@ -67,14 +77,19 @@ std::string num(double v) {
   return s;
 }
 
+// Where a glyph's origin is drawn: lines one line height apart, downwards.
+Vec2 drawn_pen(const GlyphRun& run, const ShapedGlyph& g) { return g.pen - Vec2(0.0, g.line * run.line_height); }
+
 std::string svg_document(const GlyphRun& run) {
-  double x0 = 0.0, x1 = run.width, y0 = run.descender, y1 = run.ascender;
+  const double last_line = double(std::max<size_t>(run.lines.size(), 1) - 1) * run.line_height;
+  double x0 = 0.0, x1 = run.width, y0 = run.descender - last_line, y1 = run.ascender;
   for (const ShapedGlyph& g : run.glyphs) {
     if (g.outline.contours.empty()) continue;
-    x0 = std::min(x0, g.pen.x + g.outline.min.x);
-    x1 = std::max(x1, g.pen.x + g.outline.max.x);
-    y0 = std::min(y0, g.pen.y + g.outline.min.y);
-    y1 = std::max(y1, g.pen.y + g.outline.max.y);
+    const Vec2 o = drawn_pen(run, g);
+    x0 = std::min(x0, o.x + g.outline.min.x);
+    x1 = std::max(x1, o.x + g.outline.max.x);
+    y0 = std::min(y0, o.y + g.outline.min.y);
+    y1 = std::max(y1, o.y + g.outline.max.y);
   }
   const double margin = 0.1;
   x0 -= margin, x1 += margin, y0 -= margin, y1 += margin;
@@ -92,7 +107,7 @@ std::string svg_document(const GlyphRun& run) {
     if (g.outline.contours.empty()) continue;
     std::string d;
     for (const Contour& c : g.outline.contours) {
-      const Vec2 o = g.pen;
+      const Vec2 o = drawn_pen(run, g);
       d += "M" + X(o.x + c.segments.front().p[0].x) + " " + Y(o.y + c.segments.front().p[0].y);
       for (const Segment& s : c.segments) {
         d += s.kind == SegmentKind::Line ? " L" : s.kind == SegmentKind::Quadratic ? " Q" : " C";
@@ -135,6 +150,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 int run_outline(Args& args) {
   const std::string text = args.required("--text");
   const std::string font_spec = args.value("--font").value_or("");
+  std::vector<FontVariation> variations;
+  if (auto v = args.value("--variation")) variations = parse_font_variations(*v);
   const bool json = args.flag("--json");
   const std::optional<std::string> svg_path = args.value("--svg");
   ShapeOptions opt;
@@ -155,7 +172,7 @@ int run_outline(Args& args) {
   if (json && svg_path) throw InputError("outline: give either --json or --svg, not both");
   if (svg_path && svg_path->empty()) throw InputError("outline: --svg needs a file name");
 
-  const Font font = load_font(font_spec);
+  const Font font = load_font(font_spec, variations);
   const GlyphRun run = shape_text(font, text, opt);
 
   if (json) {
@@ -195,6 +212,7 @@ GEOTEXT_VERB("outline", "shape a text and print or draw its glyph outlines",
              "  --text T            the text (UTF-8), required\n"
              "  --font F            family[:style] (see `geotext fonts`) or a .ttf/.otf/.ttc path\n"
              "                      (face index as x.ttc:1); default Liberation Sans, else DejaVu Sans\n"
+             "  --variation V       variable-font axes, e.g. wght=700,wdth=80 (`geotext fonts` lists them)\n"
              "  --json              print the run as JSON: glyphs with contours, segments and\n"
              "                      points, winding, pen and advance (keys in docs/CLI.md)\n"
              "  --svg OUT.svg       draw the filled text (nonzero fill rule) into OUT.svg\n"

@@ -10,9 +10,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/base/errors.h"
 #include "editor/app/commands.h"
 #include "editor/app/item_validity.h"
 
@@ -222,14 +224,55 @@ bool draw_font_combo(TextPanelState& state, ProjectItem& item, bool& changed, bo
   return ImGui::SmallButton("File...");
 }
 
+// A slider per axis of a variable font (weight, width, ...), at the item's values or the
+// font's own; "Reset" goes back to the font's instance. Nothing for a static font.
+void draw_font_axes(ProjectItem& item, WidgetEdit& e) {
+  std::optional<Font> font;
+  try {
+    font = load_font(item.font);
+  } catch (const FontError&) {
+    return;  // the preview shows the font's error
+  }
+  if (font->axes().empty()) return;
+  for (size_t k = 0; k < font->axes().size(); ++k) {
+    const FontAxis& axis = font->axes()[k];
+    if (axis.hidden) continue;
+    auto it = std::find_if(item.variations.begin(), item.variations.end(),
+                           [&](const FontVariation& v) { return v.axis == axis.tag; });
+    double value = it != item.variations.end() ? it->value : font->variations()[k].value;
+    const std::string label = (axis.name.empty() ? axis.tag : axis.name) + "##axis_" + axis.tag;
+    const bool moved = ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &value, &axis.min,
+                                           &axis.max, "%.0f");
+    if (moved) {
+      if (it != item.variations.end()) it->value = value;
+      else item.variations.push_back({axis.tag, value});
+    }
+    e.after_widget(moved);
+  }
+  if (!item.variations.empty()) {
+    if (ImGui::SmallButton("Reset axes")) {
+      item.variations.clear();
+      e.changed = e.activated = e.deactivated = true;
+    }
+  }
+}
+
 bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t i) {
   ProjectItem item = scene.doc.project().items[i];
   WidgetEdit e;
   ImGui::PushItemWidth(-90);
-  e.after_widget(ImGui::InputText("Text", &item.text));
+  // One row per line of the text; Enter commits as in a one-line field, Ctrl+Enter starts a
+  // new line (a line parallel to the curve, docs/USER_GUIDE.md).
+  const int text_lines = 1 + static_cast<int>(std::count(item.text.begin(), item.text.end(), '\n'));
+  const float text_height = ImGui::GetTextLineHeight() * float(std::min(text_lines, 6)) +
+                            ImGui::GetStyle().FramePadding.y * 2.0f;
+  e.after_widget(ImGui::InputTextMultiline("Text", &item.text, ImVec2(ImGui::CalcItemWidth(), text_height),
+                                           ImGuiInputTextFlags_CtrlEnterForNewLine));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Ctrl+Enter starts a new line");
   bool fc = false, fa = false, fd = false;
   const bool font_file = draw_font_combo(state, item, fc, fa, fd);
   e.changed |= fc, e.activated |= fa, e.deactivated |= fd;
+  draw_font_axes(item, e);
   const double diag = scene.mesh->geometry.bbox.diagonal();
   const double size_min = diag * 1e-3, size_max = diag;
   const std::string u = "%.4g " + unit_symbol(scene.doc.project().unit);  // lengths in its unit
@@ -237,8 +280,18 @@ bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t
                                    &size_min, &size_max, u.c_str()));
   e.after_widget(ImGui::Checkbox("Fit to curve", &item.fit));
   const double sp_min = -0.5, sp_max = 2.0;
-  e.after_widget(ImGui::DragScalar("Spacing", ImGuiDataType_Double, &item.spacing, 0.005f,
+  const float row = ImGui::CalcItemWidth();
+  ImGui::PushItemWidth(row * 0.45f);
+  e.after_widget(ImGui::DragScalar("##spacing", ImGuiDataType_Double, &item.spacing, 0.005f,
                                    &sp_min, &sp_max, "%.3f em"));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("extra letter spacing");
+  ImGui::SameLine(0, ImGui::GetStyle().ItemInnerSpacing.x);
+  const double ls_min = 0.3, ls_max = 5.0;
+  ImGui::SetNextItemWidth(row * 0.55f - ImGui::GetStyle().ItemInnerSpacing.x);
+  e.after_widget(ImGui::DragScalar("Spacing", ImGuiDataType_Double, &item.line_spacing, 0.01f,
+                                   &ls_min, &ls_max, "lines %.2f x"));
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("letter spacing | distance between lines, in line heights");
+  ImGui::PopItemWidth();
   const double st_min = 0.0, st_max = diag * 10;
   e.after_widget(ImGui::DragScalar("Start", ImGuiDataType_Double, &item.start, float(diag * 1e-3),
                                    &st_min, &st_max, u.c_str()));

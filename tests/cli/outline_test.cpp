@@ -55,6 +55,21 @@ TEST(CliOutline, JsonHasContoursSegmentsAndPens) {
   EXPECT_TRUE(j.at("missing").empty());
 }
 
+TEST(CliOutline, NewlinesMakeLines) {
+  const auto r = run_geotext("outline --text \"$(printf 'AV\\nTo')\" --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["lines"].size(), 2u);
+  EXPECT_EQ(j["lines"][1]["first_glyph"], 2);
+  EXPECT_EQ(j["lines"][1]["glyph_count"], 2);
+  ASSERT_EQ(j["glyphs"].size(), 4u);
+  EXPECT_EQ(j["glyphs"][2]["text"], "T");
+  EXPECT_EQ(j["glyphs"][2]["line"], 1);
+  EXPECT_EQ(j["glyphs"][2]["cluster"], 3);
+  EXPECT_EQ(j["glyphs"][2]["pen"][0], 0.0);  // each line starts at x = 0
+  EXPECT_GT(j["line_height"].get<double>(), 1.0);
+}
+
 TEST(CliOutline, CffFontGivesCubicsInJson) {
   const auto r = run_geotext("outline --text O --font /usr/share/fonts/opentype/urw-base35/NimbusRoman-Regular.otf --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
