@@ -61,7 +61,9 @@ bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
   const auto& items = scene.doc.project().items;
   if (ImGui::BeginListBox("##items", ImVec2(-1, ImGui::GetTextLineHeightWithSpacing() * 4))) {
     for (size_t i = 0; i < items.size(); ++i) {
-      std::string label = std::to_string(i + 1) + ": " + items[i].text + "##item" + std::to_string(i);
+      std::string text = items[i].text;  // one row per item: its lines joined by " / "
+      for (size_t at; (at = text.find('\n')) != std::string::npos;) text.replace(at, 1, " / ");
+      std::string label = std::to_string(i + 1) + ": " + text + "##item" + std::to_string(i);
       if (ImGui::Selectable(label.c_str(), i == scene.tool.selected_item)) {
         scene.tool.selected_item = i;
         scene.tool.selected_point = -1;
