@@ -43,6 +43,10 @@ find_package(harfbuzz CONFIG QUIET)
 pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(FRIBIDI REQUIRED IMPORTED_TARGET fribidi)
+# Logos: svgpp (header-only, on Boost headers) walks SVG documents that libxml2 reads.
+pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
+find_package(Boost 1.74 REQUIRED)
+find_path(SVGPP_INCLUDE_DIR svgpp/svgpp.hpp REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 

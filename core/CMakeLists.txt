@@ -25,6 +25,8 @@ geotext_stage(geodesic DEPS geotext_mesh embree Threads::Threads)
 geotext_stage(curve    DEPS geotext_geodesic)
 geotext_stage(font     DEPS geotext_base Freetype::Freetype PkgConfig::HARFBUZZ PkgConfig::FONTCONFIG
                         PkgConfig::FRIBIDI)
+geotext_stage(logo     DEPS geotext_font PkgConfig::LIBXML2 Boost::headers)
+target_include_directories(geotext_logo SYSTEM PRIVATE ${SVGPP_INCLUDE_DIR})
 geotext_stage(layout   DEPS geotext_curve geotext_font CGAL::CGAL)
 geotext_stage(cut      DEPS geotext_layout CGAL::CGAL)
 geotext_stage(patch    DEPS geotext_cut)

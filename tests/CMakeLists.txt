@@ -23,7 +23,7 @@ function(geotext_test_suite name dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(stage base mesh geodesic curve font layout cut patch export project)
+foreach(stage base mesh geodesic curve font logo layout cut patch export project)
   geotext_test_suite(geotext_${stage}_tests core/${stage} geotext_${stage})
 endforeach()
 # CLI tests run the real binary; editor tests exercise editor logic without a GL context.

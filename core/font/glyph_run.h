@@ -49,7 +49,7 @@ struct GlyphRun {
   std::vector<ShapedGlyph> glyphs;  // in visual order, left to right
   double width = 0.0;               // total advance, em units
   double ascender = 0.0;            // em units, > 0
-  double descender = 0.0;           // em units, < 0
+  double descender = 0.0;           // em units, < 0 (0 for a logo, which stands on the baseline)
   bool right_to_left = false;       // the run's direction as shaped
   std::string font_family;          // as resolved
   std::string font_file;            // the file that was loaded
