@@ -31,7 +31,7 @@ geotext_stage(layout   DEPS geotext_curve geotext_font CGAL::CGAL)
 geotext_stage(cut      DEPS geotext_layout CGAL::CGAL)
 geotext_stage(patch    DEPS geotext_cut)
 geotext_stage(export   DEPS geotext_mesh TinyGLTF::TinyGLTF geotext_lib3mf)
-geotext_stage(project  DEPS geotext_patch geotext_export)
+geotext_stage(project  DEPS geotext_patch geotext_export geotext_logo)
 
 # Everything in core, for the editor, the CLI and the tests.
 add_library(geotext_core INTERFACE)

@@ -3,6 +3,8 @@
 
 #include "core/base/errors.h"
 #include "core/base/timing.h"
+#include "core/logo/logo_glyph_run.h"
+#include "core/logo/read_svg_logo.h"
 #include "core/project/pipeline.h"
 
 namespace geotext {
@@ -66,6 +68,8 @@ ItemCurve make_item_curve(const PipelineMesh& mesh, const ProjectItem& item, con
 }
 
 GlyphRun shape_item(FontCache& fonts, const ProjectItem& item, const ShapeOptions& options) {
+  // A logo is one glyph read from its file: neither the font nor shaping applies.
+  if (!item.svg.empty()) return make_logo_run(read_svg_logo(item.svg), item.svg.filename().string());
   return shape_text(fonts.get(item.font), item.text, options);
 }
 
@@ -128,7 +132,7 @@ std::shared_ptr<const ItemFront> update_item_front(const PipelineMesh& mesh,
         }))
       return front;
   }
-  if (!front->curve || item.text.empty()) return front;
+  if (!front->curve || (item.text.empty() && item.svg.empty())) return front;
 
   before(PipelineStage::Layout);
   auto t0 = Clock::now();

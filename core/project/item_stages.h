@@ -53,7 +53,8 @@ ItemCurve make_item_curve(const PipelineMesh& mesh, const ProjectItem& item,
                           const SnapOptions& snap = {},
                           int samples_per_span = CurveOptions{}.samples_per_span);
 
-// Stage 2: the item's text shaped with its font (FontCache: one per thread that shapes).
+// Stage 2: the item's text shaped with its font (FontCache: one per thread that shapes), or
+// its logo read as one glyph (core/logo) when `svg` is set; IoError / InputError for a bad logo.
 GlyphRun shape_item(FontCache& fonts, const ProjectItem& item, const ShapeOptions& options = {});
 
 // Stage 3: `run` laid out on `curve` with the item's layout options.

@@ -16,6 +16,7 @@ std::string describe(const ProjectItem& item, const ItemReport& report, LengthUn
   if (item.offset != 0) how += format_number(std::abs(item.offset)) + " " + unit_symbol(unit);
   if (item.text_only) how = "text solid " + format_number(std::abs(item.offset)) + " " + unit_symbol(unit) + " thick";
   const std::string font = report.font_family.empty() ? item.font : report.font_family;
+  if (!item.svg.empty()) return "logo " + item.svg.filename().string() + ", " + how;
   return "\"" + item.text + "\" in " + (font.empty() ? std::string("the default font") : font) + ", " + how;
 }
 

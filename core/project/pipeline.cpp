@@ -44,7 +44,8 @@ void check_item(const ProjectItem& item, size_t index, double diagonal) {
   if (!item.fit && item.size > 10.0 * diagonal)
     throw InputError(name + ".size " + format_number(item.size) + " is more than ten times the mesh's " +
                      "bounding-box diagonal (" + format_number(diagonal) + ")");
-  if (item.text.empty()) throw InputError(name + ".text must not be empty");
+  if (item.text.empty() && item.svg.empty())
+    throw InputError(name + ".text must not be empty (or give a logo, \"svg\")");
 }
 
 // Glyphs whose outlines could not be laid on the surface are bad input: the curve or the
@@ -115,7 +116,8 @@ void check_winding(const BuildReport& b, const MappedText& text, const ProjectIt
     glyphs += (glyphs.empty() ? "'" : ", '") + text.glyphs[g].text + "'";
   }
   const bool one = b.inconsistent_glyphs.size() == 1;
-  throw InputError(item_name(index) + " (\"" + item.text + "\"): the " +
+  const std::string what = item.svg.empty() ? "\"" + item.text + "\"" : "logo " + item.svg.filename().string();
+  throw InputError(item_name(index) + " (" + what + "): the " +
                    (glyphs.empty() ? std::string("outlines of the text do")
                                    : (one ? "outline of glyph " : "outlines of glyphs ") +
                                          glyphs + (one ? " does" : " do")) +
@@ -128,6 +130,7 @@ ItemReport make_item_report(const ProjectItem& item, const GlyphRun& run,
                             const MappedText& text, const ItemCurve& curve) {
   ItemReport r;
   r.text = item.text;
+  r.svg = item.svg.string();
   r.font_family = run.font_family;
   r.font_file = run.font_file;
   r.size = text.scale;

@@ -171,6 +171,7 @@ json to_json(const Report& r) {
                               {"where", {f.where.x, f.where.y, f.where.z}},
                               {"message", f.message}});
     items.push_back({{"text", it.text},
+                     {"svg", it.svg.empty() ? json(nullptr) : json(it.svg)},
                      {"font", {{"family", it.font_family}, {"file", it.font_file}}},
                      {"size", it.size},
                      {"mapping", it.mapping},

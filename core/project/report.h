@@ -81,6 +81,7 @@ struct CurvePointReport {
 
 struct ItemReport {
   std::string text;
+  std::string svg;                     // the logo file laid out instead of text ("" for text)
   std::string font_family, font_file;  // as resolved
   double size = 0.0;                   // em height actually used (fit: the fitted one)
   std::string mapping;                 // "static" | "dynamic"

@@ -13,7 +13,7 @@
 namespace geotext::cli {
 namespace {
 
-const char* kHelp = R"(geotext emboss --mesh M --text T --curve "X,Y,Z;X,Y,Z;..." [options]
+const char* kHelp = R"(geotext emboss --mesh M (--text T | --svg LOGO.svg) --curve "X,Y,Z;X,Y,Z;..." [options]
 
 Writes text onto the mesh along a smooth geodesic curve through the given points and
 builds it as a solid: embossed (offset > 0), engraved (offset < 0), imprinted (offset 0:
@@ -23,6 +23,9 @@ bounding-box diagonal is an error.
 
   --mesh M                the mesh (OBJ, PLY, STL, OFF, glTF, GLB)
   --text T                the text, UTF-8
+  --svg LOGO.svg          a logo instead of text: the SVG's filled shapes (fill-rule
+                          and transforms honoured; strokes, colours and <text> ignored)
+                          as one glyph, --size its height
   --curve "X,Y,Z;..."     two or more points on the surface, in order
   --font F                family[:style] ("Liberation Sans:bold") or a font file
                           (default Liberation Sans, else DejaVu Sans)
@@ -68,7 +71,13 @@ Exit code 0 on success, 1 on bad input with one message on stderr.)";
 int run_emboss(Args& args) {
   const std::string mesh_path = args.required("--mesh");
   ProjectItem item;
-  item.text = args.required("--text");
+  const auto text = args.value("--text");
+  const auto svg = args.value("--svg");
+  if (text && svg) throw InputError("emboss: give either --text or --svg, not both");
+  if (!text && !svg) throw InputError("emboss: give the text (--text T) or a logo (--svg LOGO.svg)");
+  if (svg && svg->empty()) throw InputError("emboss: --svg needs a file name");
+  item.text = text.value_or("");
+  if (svg) item.svg = std::filesystem::absolute(*svg).lexically_normal();
   const std::string curve_text = args.required("--curve");
   item.font = args.value("--font").value_or("");
   auto size = args.number("--size");

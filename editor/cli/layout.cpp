@@ -30,7 +30,12 @@ void check_output(const std::string& option, const std::filesystem::path& p) {
 
 int run_layout(Args& args) {
   const std::string mesh_path = args.required("--mesh");
-  const std::string text = args.required("--text");
+  const std::optional<std::string> text_arg = args.value("--text");
+  const std::optional<std::string> svg = args.value("--svg");
+  if (text_arg && svg) throw InputError("layout: give either --text or --svg, not both");
+  if (!text_arg && !svg) throw InputError("layout: give the text (--text T) or a logo (--svg LOGO.svg)");
+  if (svg && svg->empty()) throw InputError("layout: --svg needs a file name");
+  const std::string text = text_arg.value_or("");
   const std::string curve_text = args.required("--curve");
   const std::string font_spec = args.value("--font").value_or("");
   const std::optional<double> size = args.number("--size");
@@ -48,6 +53,7 @@ int run_layout(Args& args) {
   if (size && fit) throw InputError("give either --size or --fit, not both");
   ProjectItem item;
   item.text = text;
+  if (svg) item.svg = std::filesystem::absolute(*svg).lexically_normal();
   item.font = font_spec;
   item.fit = fit || !size;
   if (size) item.size = *size;
@@ -57,7 +63,7 @@ int run_layout(Args& args) {
   item.spacing = spacing;
   item.samples = samples;
   item.closed = closed;
-  if (text.empty()) throw InputError("--text is empty");
+  if (!svg && text.empty()) throw InputError("--text is empty");
   check_output("--outlines", outlines_path);
   if (report_path) {
     check_output("--report", *report_path);
@@ -91,6 +97,7 @@ int run_layout(Args& args) {
 
   json outlines = outlines_to_json(geom, mt);
   outlines["text"] = text;
+  outlines["svg"] = svg ? json(item.svg.string()) : json(nullptr);
   outlines["font"] = {{"family", font.family()}, {"style", font.style()}, {"file", font.file()}};
   outlines["mapping"] = to_string(item.mapping);
   outlines["start_s"] = mt.start_s;
@@ -140,7 +147,7 @@ int run_layout(Args& args) {
 }  // namespace
 
 GEOTEXT_VERB("layout", "lay text out on the surface along a curve and write the outlines",
-             "usage: geotext layout --mesh M --text T --curve \"X,Y,Z;X,Y,Z;...\" [--font F]\n"
+             "usage: geotext layout --mesh M (--text T | --svg LOGO.svg) --curve \"X,Y,Z;X,Y,Z;...\" [--font F]\n"
              "         [--size H | --fit] [--mapping static|dynamic] [--start S]\n"
              "         [--align start|center|end] [--spacing K] [--samples N] [--closed]\n"
              "         --outlines OUT.json [--report R.json]\n"
@@ -150,6 +157,8 @@ GEOTEXT_VERB("layout", "lay text out on the surface along a curve and write the 
              "\n"
              "  --mesh M          mesh file (OBJ, PLY, STL, OFF, glTF, GLB)\n"
              "  --text T          the text (UTF-8; right-to-left scripts are shaped right to left)\n"
+             "  --svg LOGO.svg    a logo instead of text: its filled shapes as one glyph, --size high\n"
+             "                    (docs/CLI.md, \"Logos\")\n"
              "  --curve P         curve points \"X,Y,Z;X,Y,Z;...\" (at least 2)\n"
              "  --font F          family[:style] or a .ttf/.otf file (default Liberation Sans)\n"
              "  --size H          em height in mesh units\n"

@@ -136,7 +136,7 @@ TEST(Emboss, HelpDescribesEveryOption) {
   for (const char* opt : {"--mesh", "--text", "--curve", "--font", "--size", "--fit", "--mapping",
                           "--offset", "--text-only", "--start", "--align", "--spacing",
                           "--samples", "--normal-mode", "--closed", "--out", "--outlines",
-                          "--report", "--save-project", "--allow-intersections"})
+                          "--report", "--save-project", "--allow-intersections", "--svg"})
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt;
 }
 
@@ -150,6 +150,65 @@ void expect_refused(const BoxDir& box, const std::string& args, const std::strin
   EXPECT_NE(r.err.find(expected), std::string::npos) << "expected '" << expected << "' in: " << r.err;
   EXPECT_EQ(count_lines(r.err), 1) << r.err;
   EXPECT_TRUE(box.outputs(inputs).empty()) << args << ": left " << *box.outputs(inputs).begin();
+}
+
+// A logo instead of text: the bundled sample, written with a project that keeps it (relative
+// to the project file) and that `geotext build` rebuilds to the same mesh.
+TEST(EmbossLogo, SvgIsEmbossedSavedAndRebuilt) {
+  BoxDir box;
+  const std::string logo = std::string(GEOTEXT_SOURCE_DIR) + "/assets/logo.svg";
+  auto r = run_geotext("emboss --mesh " + box.q("box.ply") + " --svg '" + logo + "' " + kCurve +
+                       " --size 0.8 --offset 0.05 --out " + box.q("out.off") + " --report " +
+                       box.q("r.json") + " --save-project " + box.q("p.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json rep = read_json(box.dir / "r.json");
+  ASSERT_EQ(rep["items"].size(), 1u);
+  EXPECT_EQ(rep["items"][0]["svg"], logo);
+  EXPECT_EQ(rep["items"][0]["text"], "");
+  EXPECT_TRUE(rep["valid_solid"].get<bool>());
+  const nlohmann::json proj = read_json(box.dir / "p.json");
+  const std::string saved = proj["items"][0]["svg"];
+  EXPECT_EQ(fs::weakly_canonical(box.dir / saved), fs::weakly_canonical(logo));
+  const Project loaded = load_project(box.dir / "p.json");
+  EXPECT_EQ(fs::weakly_canonical(loaded.items.at(0).svg), fs::weakly_canonical(logo));
+
+  auto b = run_geotext("build " + box.q("p.json") + " --out " + box.q("b.off"));
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  const MeshInfo first = compute_mesh_info(load_mesh(box.dir / "out.off").mesh);
+  const MeshInfo again = compute_mesh_info(load_mesh(box.dir / "b.off").mesh);
+  EXPECT_EQ(first.faces, again.faces);
+  EXPECT_GT(first.faces, compute_mesh_info(load_mesh(box.mesh).mesh).faces);  // the logo was cut in
+}
+
+TEST(EmbossLogo, TextAndSvgTogetherOrNeitherAreRefused) {
+  BoxDir box;
+  const std::string logo = std::string(GEOTEXT_SOURCE_DIR) + "/assets/logo.svg";
+  expect_refused(box, "--mesh " + box.q("box.ply") + " --text L --svg '" + logo + "' " + kCurve +
+                          " --out " + box.q("out.glb"),
+                 "either --text or --svg");
+  expect_refused(box, "--mesh " + box.q("box.ply") + " " + kCurve + " --out " + box.q("out.glb"),
+                 "--svg LOGO.svg");
+}
+
+TEST(EmbossLogo, BadSvgIsNamedWithTheElement) {
+  BoxDir box;
+  {
+    std::ofstream o(box.dir / "bad.svg");
+    o << "<svg xmlns=\"http://www.w3.org/2000/svg\">\n<rect width=\"1\" height=\"1\"/>\n"
+         "<path d=\"M 0 0 L 1 0 L 1 1 Q 1\"/>\n</svg>\n";
+    std::ofstream e(box.dir / "empty.svg");
+    e << "<svg xmlns=\"http://www.w3.org/2000/svg\"><rect width=\"1\" height=\"1\" fill=\"none\"/></svg>";
+  }
+  const std::set<std::string> inputs = {"box.ply", "bad.svg", "empty.svg"};
+  expect_refused(box, "--mesh " + box.q("box.ply") + " --svg " + box.q("bad.svg") + " " + kCurve +
+                          " --out " + box.q("out.glb"),
+                 "bad.svg: <path> 1 (line 3): bad path data at 'Q 1'", inputs);
+  expect_refused(box, "--mesh " + box.q("box.ply") + " --svg " + box.q("empty.svg") + " " + kCurve +
+                          " --out " + box.q("out.glb"),
+                 "empty.svg has no filled shapes", inputs);
+  expect_refused(box, "--mesh " + box.q("box.ply") + " --svg " + box.q("none.svg") + " " + kCurve +
+                          " --out " + box.q("out.glb"),
+                 "none.svg", inputs);
 }
 
 TEST(EmbossBadInput, CurveOffTheSurface) {

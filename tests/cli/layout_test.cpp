@@ -2,6 +2,7 @@
 // and errors that leave no file behind.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -24,6 +25,35 @@ struct Fixture {
     save_mesh(mesh, make_plane({.size_x = 20, .size_y = 6, .res_x = 40, .res_y = 12, .jitter = 0.2, .seed = 4}));
   }
 };
+
+// A logo is one glyph, --size high: on the plane its outline spans y = -1 (the curve, where
+// the ring's lowest point stands: an arc's extreme, not a control point) to y = 1 (the
+// star's tip, a vertex, so mapped exactly).
+TEST(LayoutCli, LogoIsOneGlyphSizeHigh) {
+  const Fixture fx("layout_logo");
+  const auto out = fx.dir / "out.json";
+  const std::string logo = std::string(GEOTEXT_SOURCE_DIR) + "/assets/logo.svg";
+  const auto r = test::run_geotext("layout --mesh " + fx.mesh.string() + " --svg " + logo +
+                                   " --curve \"-8,-1,0;8,-1,0\" --size 2 --samples 16 --outlines " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = read_json(out);
+  EXPECT_EQ(j["svg"], logo);
+  ASSERT_EQ(j["glyphs"].size(), 1u);
+  ASSERT_EQ(j["glyphs"][0]["contours"].size(), 3u);  // the star and the ring's two circles
+  double lo = 1e9, hi = -1e9;
+  for (const auto& c : j["glyphs"][0]["contours"])
+    for (const auto& p : c["points"]) {
+      lo = std::min(lo, p["xyz"][1].get<double>());
+      hi = std::max(hi, p["xyz"][1].get<double>());
+    }
+  EXPECT_NEAR(lo, -1.0, 2e-3);  // 16 samples on a quarter circle of radius ~1 sag ~1e-3
+  EXPECT_NEAR(hi, 1.0, 1e-6);
+
+  const auto both = test::run_geotext("layout --mesh " + fx.mesh.string() + " --svg " + logo +
+                                      " --text A --curve \"-8,-1,0;8,-1,0\" --outlines " + out.string());
+  EXPECT_EQ(both.exit_code, 1);
+  EXPECT_NE(both.err.find("either --text or --svg"), std::string::npos) << both.err;
+}
 
 TEST(LayoutCli, WritesOutlinesAndReport) {
   const Fixture fx("layout_cli");

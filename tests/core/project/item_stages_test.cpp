@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/base/errors.h"
+#include "core/logo/read_svg_logo.h"
 #include "core/mesh/make_shapes.h"
 #include "core/project/pipeline.h"
 #include "core/project/staged_items.h"
@@ -96,6 +97,43 @@ TEST(ItemStages, StagesGiveWhatThePipelineBuildsOn) {
     EXPECT_EQ(r.items[0].text.glyphs[g].start_s, text.glyphs[g].start_s);
     EXPECT_EQ(r.items[0].text.glyphs[g].contours.size(), text.glyphs[g].contours.size());
   }
+}
+
+// A logo item (no text) goes through the same stages as one glyph, and on a plane its
+// text region has the logo's area at the item's size: the logo is size high.
+TEST(ItemStages, LogoIsOneGlyphWithItsAreaAtTheItemsSize) {
+  const auto pm = make_pipeline_mesh(make_plane({.size_x = 4, .size_y = 3, .res_x = 24, .res_y = 18}));
+  ProjectItem item = item_on_plane();
+  item.text.clear();
+  item.svg = std::string(GEOTEXT_SOURCE_DIR) + "/assets/logo.svg";
+  item.size = 0.8;
+  FontCache fonts;
+  const GlyphRun run = shape_item(fonts, item);
+  ASSERT_EQ(run.glyphs.size(), 1u);
+  EXPECT_NEAR(run.glyphs[0].outline.max.y, 1.0, 1e-12);
+
+  const SvgLogo logo = read_svg_logo(item.svg);
+  double area = 0.0;
+  for (const Contour& c : logo.contours) area += c.signed_area;
+  const double h = logo.max.y - logo.min.y;
+  const PipelineResult r = run_pipeline(*pm, {item}, fonts);
+  ASSERT_EQ(r.report.items.size(), 1u);
+  EXPECT_EQ(r.report.items[0].svg, item.svg.string());
+  // Arcs sampled as chords lose a little area (samples = 4 per segment).
+  EXPECT_NEAR(r.report.items[0].text_area, area / (h * h) * item.size * item.size,
+              0.03 * area / (h * h) * item.size * item.size);
+}
+
+TEST(ItemStages, BadLogoStopsTheFrontWithTheFileNamed) {
+  ProjectItem item = item_on_plane();
+  item.svg = "/nonexistent-dir/mark.svg";
+  FontCache fonts;
+  FrontOptions opt;
+  const auto pm = make_pipeline_mesh(make_plane({.size_x = 4, .size_y = 3, .res_x = 8, .res_y = 6}));
+  const auto front = update_item_front(*pm, item, fonts, opt);
+  EXPECT_TRUE(front->curve);
+  EXPECT_FALSE(front->run);
+  EXPECT_NE(front->error.find("/nonexistent-dir/mark.svg"), std::string::npos) << front->error;
 }
 
 TEST(ItemStages, PointOffTheSurfaceIsNamed) {
