@@ -30,7 +30,7 @@ void make_model_parts(const PipelineMesh& pm, const PipelineResult& result,
   file.unit = unit;
   std::string title, description;
   for (size_t i = 0; i < items.size(); ++i) {
-    title += (i ? " / " : "") + items[i].text;
+    title += (i ? " / " : "") + (items[i].svg.empty() ? items[i].text : items[i].svg.stem().string());
     description += (i ? "; " : "") + describe(items[i], result.report.items[i], unit);
   }
   file.object_name = title;

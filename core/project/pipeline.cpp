@@ -154,7 +154,11 @@ void check_items_apart(const PipelineMesh& pm, PipelineResult& result, const Pip
     if (!report.items[i].valid_solid) {
       report.valid_solid = false;
       if (report.invalid_reason.empty())
-        report.invalid_reason = item_name(i) + " (\"" + report.items[i].text + "\"): " +
+        report.invalid_reason = item_name(i) + " (" +
+                                (report.items[i].svg.empty()
+                                     ? "\"" + report.items[i].text + "\""
+                                     : "logo " + std::filesystem::path(report.items[i].svg).filename().string()) +
+                                "): " +
                                 (report.items[i].invalid_reason.empty()
                                      ? std::string("the solid was not checked")
                                      : report.items[i].invalid_reason);
