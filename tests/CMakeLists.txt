@@ -91,7 +91,11 @@ if(GEOTEXT_BUILD_EDITOR)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/drop_test.sh $<TARGET_FILE:geotext>)
   add_test(NAME gui.file_dialog
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/file_dialog_test.sh $<TARGET_FILE:geotext>)
-  set_tests_properties(gui.drop gui.file_dialog PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
+  # Text panel > Logo...: an SVG chosen in the file browser replaces the text, and "Use text"
+  # brings it back.
+  add_test(NAME gui.logo
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gui/logo_test.sh $<TARGET_FILE:geotext>)
+  set_tests_properties(gui.drop gui.file_dialog gui.logo PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
   # The exact validity check in the editor: red faces, "Use" the largest valid offset,
   # undo, and the question before exporting an invalid solid.
   add_test(NAME gui.validity

@@ -127,7 +127,7 @@ class EditorApp {
   TextPanelState panel_;  // the Text panel's own state (text_panel.h)
 
   FileBrowser browser_;
-  enum class BrowserPurpose { None, Open, SaveAs, Export, ExportTextOnly, Screenshot, FontFile };
+  enum class BrowserPurpose { None, Open, SaveAs, Export, ExportTextOnly, Screenshot, FontFile, LogoFile };
   BrowserPurpose browser_purpose_ = BrowserPurpose::None;
   std::optional<std::filesystem::path> last_folder_;  // of the last file chosen in the browser
   bool quit_after_save_ = false;

@@ -148,6 +148,13 @@ void EditorApp::handle_browser_result(const fs::path& p) {
         editor::set_item(doc_, tool_.selected_item, it, "set font file");
       }
       break;
+    case BrowserPurpose::LogoFile:
+      if (tool_.selected_item < doc_.project().items.size()) {
+        ProjectItem it = doc_.project().items[tool_.selected_item];
+        it.svg = fs::absolute(path).lexically_normal();
+        editor::set_item(doc_, tool_.selected_item, it, "set logo");
+      }
+      break;
     case BrowserPurpose::None: break;
   }
 }

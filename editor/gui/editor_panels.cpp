@@ -51,11 +51,16 @@ const char* kShortcuts[][2] = {
 
 void EditorApp::draw_ui() {
   draw_menu();
-  if (draw_text_panel(panel_, {doc_, tool_, mesh_.get(), previews_, shown_, toggles_, render_})) {
+  const PanelRequest request =
+      draw_text_panel(panel_, {doc_, tool_, mesh_.get(), previews_, shown_, toggles_, render_});
+  if (request == PanelRequest::FontFile) {
     browser_purpose_ = BrowserPurpose::FontFile;
     browser_.open("Open font file", false,
                   {{"Fonts", {".ttf", ".otf", ".ttc", ".otc"}}, {"All files", {}}},
                   "/usr/share/fonts");
+  } else if (request == PanelRequest::LogoFile) {
+    browser_purpose_ = BrowserPurpose::LogoFile;
+    browser_.open("Open logo", false, {{"SVG logos", {".svg"}}, {"All files", {}}}, save_folder());
   }
   draw_status_bar({doc_, camera_, previews_, shown_, status_, status_error_, mesh_.get()});
   if (show_help_) draw_help();

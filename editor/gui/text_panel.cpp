@@ -32,15 +32,20 @@ struct WidgetEdit {
 // The font combo with its search field; true when "File..." was pressed.
 bool draw_font_combo(TextPanelState& state, ProjectItem& item, bool& changed, bool& activated,
                      bool& deactivated);
-// The selected item's settings; true when "File..." was pressed.
-bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t i);
+// The selected item's settings; which file button was pressed.
+PanelRequest draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t i);
 void draw_validity(const TextPanelScene& scene, size_t i);
 void draw_printing(TextPanelState& state, const TextPanelScene& scene);
 
 }  // namespace
 
-bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
-  bool font_file = false;
+// What the item list shows for an item: its text, or its logo's file name.
+std::string item_label(const ProjectItem& item) {
+  return item.svg.empty() ? item.text : item.svg.filename().string() + " (logo)";
+}
+
+PanelRequest draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
+  PanelRequest request = PanelRequest::None;
   ImGuiViewport* vp = ImGui::GetMainViewport();
   // Below the menu bar and above the status bar (WorkPos is not final on the first frame).
   const float top = ImGui::GetFrameHeight() + 8;
@@ -49,17 +54,17 @@ bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
                            ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("Text")) {
     ImGui::End();
-    return false;
+    return PanelRequest::None;
   }
   if (!scene.mesh) {
     ImGui::TextWrapped("Open a mesh (File > Open, or drop a file on the window).");
     ImGui::End();
-    return false;
+    return PanelRequest::None;
   }
   const auto& items = scene.doc.project().items;
   if (ImGui::BeginListBox("##items", ImVec2(-1, ImGui::GetTextLineHeightWithSpacing() * 4))) {
     for (size_t i = 0; i < items.size(); ++i) {
-      std::string label = std::to_string(i + 1) + ": " + items[i].text + "##item" + std::to_string(i);
+      std::string label = std::to_string(i + 1) + ": " + item_label(items[i]) + "##item" + std::to_string(i);
       if (ImGui::Selectable(label.c_str(), i == scene.tool.selected_item)) {
         scene.tool.selected_item = i;
         scene.tool.selected_point = -1;
@@ -80,7 +85,7 @@ bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
   }
   if (scene.tool.selected_item < scene.doc.project().items.size()) {
     ImGui::Separator();
-    font_file = draw_item_editor(state, scene, scene.tool.selected_item);
+    request = draw_item_editor(state, scene, scene.tool.selected_item);
   }
   ImGui::Separator();
   ImGui::TextUnformatted("Show");
@@ -97,7 +102,7 @@ bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene) {
   ImGui::Checkbox("Curve", &scene.toggles.curve);
   draw_printing(state, scene);
   ImGui::End();
-  return font_file;
+  return request;
 }
 
 void draw_status_bar(const StatusBarScene& scene) {
@@ -222,14 +227,32 @@ bool draw_font_combo(TextPanelState& state, ProjectItem& item, bool& changed, bo
   return ImGui::SmallButton("File...");
 }
 
-bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t i) {
+PanelRequest draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t i) {
   ProjectItem item = scene.doc.project().items[i];
   WidgetEdit e;
+  PanelRequest request = PanelRequest::None;
   ImGui::PushItemWidth(-90);
-  e.after_widget(ImGui::InputText("Text", &item.text));
-  bool fc = false, fa = false, fd = false;
-  const bool font_file = draw_font_combo(state, item, fc, fa, fd);
-  e.changed |= fc, e.activated |= fa, e.deactivated |= fd;
+  if (item.svg.empty()) {
+    e.after_widget(ImGui::InputText("Text", &item.text));
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Logo...")) request = PanelRequest::LogoFile;
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("lay an SVG logo along the curve instead of the text");
+    bool fc = false, fa = false, fd = false;
+    if (draw_font_combo(state, item, fc, fa, fd)) request = PanelRequest::FontFile;
+    e.changed |= fc, e.activated |= fa, e.deactivated |= fd;
+  } else {
+    // A logo replaces the text and the font; its filled shapes are one glyph, Size high.
+    ImGui::Text("Logo: %s", item.svg.filename().string().c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s\nfilled shapes only: strokes and colours are ignored", item.svg.string().c_str());
+    if (ImGui::SmallButton("Logo...")) request = PanelRequest::LogoFile;
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Use text")) {
+      item.svg.clear();
+      if (item.text.empty()) item.text = "GeoText";
+      e.changed = true;
+    }
+  }
   const double diag = scene.mesh->geometry.bbox.diagonal();
   const double size_min = diag * 1e-3, size_max = diag;
   const std::string u = "%.4g " + unit_symbol(scene.doc.project().unit);  // lengths in its unit
@@ -308,7 +331,7 @@ bool draw_item_editor(TextPanelState& state, const TextPanelScene& scene, size_t
     ImGui::TextColored(ImVec4(1, 0.7f, 0.3f, 1), "missing glyphs: %s", m.c_str());
   }
   draw_validity(scene, i);
-  return font_file;
+  return request;
 }
 
 // For a 3D printer: the model's size in the project's unit, and the printability check of

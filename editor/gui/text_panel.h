@@ -43,9 +43,11 @@ struct TextPanelScene {
   RenderSettings& render;
 };
 
-// The Text window; true when the user asked to pick a font file (the editor opens its file
-// browser for the selected item).
-bool draw_text_panel(TextPanelState& state, const TextPanelScene& scene);
+// A file the user asked to pick for the selected item (the editor opens its file browser).
+enum class PanelRequest { None, FontFile, LogoFile };
+
+// The Text window; what file, if any, the user asked to pick.
+PanelRequest draw_text_panel(TextPanelState& state, const TextPanelScene& scene);
 
 struct StatusBarScene {
   const editor::EditorDocument& doc;

@@ -12,6 +12,8 @@
 #   project_query.py FILE reopened PROJECT TEXT N     a recovery file of PROJECT whose one
 #                                                     item reads TEXT on an N-point curve
 #   project_query.py FILE mesh NAME                   the project's mesh file is named NAME
+#   project_query.py FILE svg NAME                    item 1's logo file is named NAME ("" for
+#                                                     none: a text item)
 #   project_query.py FILE on-sphere R                 every curve point is at distance R
 #                                                     from the origin
 import json
@@ -69,6 +71,8 @@ def main(argv):
             len(curve) == int(args[2]) else 1
     if cmd == "mesh":
         return 0 if os.path.basename(doc.get("mesh", "")) == args[0] else 1
+    if cmd == "svg":
+        return 0 if os.path.basename(first.get("svg", "")) == args[0] else 1
     if cmd == "on-sphere":
         return 0 if curve and all(abs(math.hypot(*p) - float(args[0])) < 0.01 for p in curve) else 1
     sys.exit("unknown check %r" % cmd)
