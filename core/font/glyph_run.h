@@ -60,7 +60,7 @@ struct GlyphRun {
   std::vector<TextLine> lines;      // one per line of the text (one for text without newlines)
   double width = 0.0;               // total advance of the widest line, em units
   double ascender = 0.0;            // em units, > 0
-  double descender = 0.0;           // em units, < 0
+  double descender = 0.0;           // em units, < 0 (0 for a logo, which stands on the baseline)
   double line_height = 0.0;         // the font's baseline-to-baseline distance, em units
   bool right_to_left = false;       // the first line's direction as shaped
   std::string font_family;          // as resolved

@@ -16,6 +16,7 @@ std::string describe(const ProjectItem& item, const ItemReport& report, LengthUn
   if (item.offset != 0) how += format_number(std::abs(item.offset)) + " " + unit_symbol(unit);
   if (item.text_only) how = "text solid " + format_number(std::abs(item.offset)) + " " + unit_symbol(unit) + " thick";
   const std::string font = report.font_family.empty() ? item.font : report.font_family;
+  if (!item.svg.empty()) return "logo " + item.svg.filename().string() + ", " + how;
   return "\"" + item.text + "\" in " + (font.empty() ? std::string("the default font") : font) + ", " + how;
 }
 
@@ -29,7 +30,7 @@ void make_model_parts(const PipelineMesh& pm, const PipelineResult& result,
   file.unit = unit;
   std::string title, description;
   for (size_t i = 0; i < items.size(); ++i) {
-    title += (i ? " / " : "") + items[i].text;
+    title += (i ? " / " : "") + (items[i].svg.empty() ? items[i].text : items[i].svg.stem().string());
     description += (i ? "; " : "") + describe(items[i], result.report.items[i], unit);
   }
   file.object_name = title;
