@@ -177,6 +177,8 @@ void SceneRenderer::draw(const editor::Camera& cam, int width, int height,
   mesh_prog_.set("u_view_proj", vp);
   mesh_prog_.set("u_eye", glm::vec3(editor::camera_eye(cam)));
   mesh_prog_.set("u_wire", 0.0f);
+  mesh_prog_.set("u_key_offset", s.key_offset);
+  mesh_prog_.set("u_light", s.light_color);
   // Faces are pushed back in depth so lines on the surface win the depth test.
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.0f, 1.0f);

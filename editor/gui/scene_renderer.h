@@ -30,6 +30,10 @@ struct RenderSettings {
   glm::vec4 base_color{0.72f, 0.74f, 0.78f, 1.0f};
   glm::vec4 text_color{0.95f, 0.52f, 0.12f, 1.0f};
   glm::vec4 intersect_color{0.9f, 0.06f, 0.06f, 1.0f};  // faces where the solid intersects
+  // The two-light headlight (shaders/mesh.frag): the key light comes from the view direction
+  // plus this world-space offset (above and to the right of the eye); both lights in light_color.
+  glm::vec3 key_offset{0.3f, 0.5f, 0.2f};
+  glm::vec3 light_color{1.0f, 1.0f, 1.0f};
 };
 
 // Overlay geometry for one frame, in world coordinates.
