@@ -1,0 +1,268 @@
+// `geotext captcha` on the bunny: valid PNGs of the asked size, pairwise different, each
+// showing its word (against the same view drawn with --no-text), answers.json naming the
+// files and reproduced by the same seed; bad input and a missing OpenGL are clear errors
+// that write nothing. Needs an OpenGL 3.3 context (Mesa's EGL, else xvfb-run); skips
+// without one.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
+
+#include "tests/support/test_support.h"
+
+namespace geotext {
+namespace {
+namespace fs = std::filesystem;
+
+bool have_xvfb() { return std::system("command -v xvfb-run >/dev/null 2>&1") == 0; }
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Image {
+  int w = 0, h = 0;
+  std::vector<unsigned char> px;  // RGB
+};
+
+Image read_png(const fs::path& p) {
+  Image img;
+  int n = 0;
+  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
+  if (data) {
+    img.px.assign(data, data + static_cast<size_t>(img.w) * img.h * 3);
+    stbi_image_free(data);
+  }
+  return img;
+}
+
+// Pixels whose colour differs by more than 24 levels in some channel.
+int differing_pixels(const Image& a, const Image& b) {
+  int n = 0;
+  for (size_t i = 0; i + 2 < a.px.size() && i + 2 < b.px.size(); i += 3)
+    n += std::abs(a.px[i] - b.px[i]) > 24 || std::abs(a.px[i + 1] - b.px[i + 1]) > 24 ||
+         std::abs(a.px[i + 2] - b.px[i + 2]) > 24;
+  return n;
+}
+
+std::string bunny() { return (test::assets_dir() / "bunny.ply").string(); }
+
+// How to run geotext with a GL context here: directly (EGL), else under xvfb-run; empty
+// when neither works (the tests then skip).
+const std::string& gl_prefix() {
+  static const std::string prefix = [] {
+    const fs::path dir = test::make_temp_dir("captcha_probe");
+    const std::string args = "captcha --mesh " + bunny() + " --count 1 --size 64x64 --out " +
+                             (dir / "out").string();
+    if (test::run_geotext(args).exit_code == 0) return std::string(" ");
+    if (have_xvfb()) {
+      const std::string xvfb = "xvfb-run -a -s '-screen 0 640x480x24' ";
+      const std::string cmd = xvfb + "'" + GEOTEXT_BINARY + "' " + args + " >/dev/null 2>&1";
+      if (std::system(cmd.c_str()) == 0) return xvfb;
+    }
+    return std::string();
+  }();
+  return prefix;
+}
+
+test::CommandResult run_with_gl(const std::string& args) {
+  // run_geotext quotes the binary itself; a prefix goes through the shell in front of it.
+  if (gl_prefix() == " ") return test::run_geotext(args);
+  const fs::path dir = test::make_temp_dir("captcha_run");
+  const std::string cmd = gl_prefix() + "'" + GEOTEXT_BINARY + "' " + args + " >'" +
+                          (dir / "out").string() + "' 2>'" + (dir / "err").string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  test::CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  return r;
+}
+
+#define NEED_GL()                                                                   \
+  do {                                                                              \
+    if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";           \
+    if (gl_prefix().empty())                                                        \
+      GTEST_SKIP() << "no OpenGL 3.3 context: no EGL and no xvfb-run";              \
+  } while (0)
+
+// A batch of three on the bunny (`extra` flags added), made once per test process.
+struct Batch {
+  fs::path dir;
+  test::CommandResult run;
+};
+Batch make_batch(const std::string& name, const std::string& extra) {
+  Batch b;
+  b.dir = test::make_temp_dir("captcha") / name;
+  b.run = run_with_gl("captcha --mesh " + bunny() + " --count 3 --size 240x160 --seed 11 --out " +
+                      b.dir.string() + extra);
+  return b;
+}
+const Batch& with_text() {
+  static const Batch b = make_batch("text", "");
+  return b;
+}
+const Batch& without_text() {
+  static const Batch b = make_batch("plain", " --no-text");
+  return b;
+}
+const Batch& same_seed_again() {
+  static const Batch b = make_batch("again", "");
+  return b;
+}
+
+TEST(Captcha, WritesThreeDistinctPngsOfTheSize) {
+  NEED_GL();
+  const Batch& b = with_text();
+  ASSERT_EQ(b.run.exit_code, 0) << b.run.err;
+  std::vector<Image> images;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path png = b.dir / ("captcha_00" + std::to_string(i) + ".png");
+    ASSERT_TRUE(fs::exists(png)) << png;
+    EXPECT_EQ(slurp(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+    images.push_back(read_png(png));
+    EXPECT_EQ(images.back().w, 240) << png;
+    EXPECT_EQ(images.back().h, 160) << png;
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j)
+      EXPECT_GT(differing_pixels(images[i], images[j]), 240 * 160 / 20) << i << " vs " << j;
+}
+
+TEST(Captcha, EachImageShowsItsText) {
+  NEED_GL();
+  const Batch& a = with_text();
+  const Batch& b = without_text();
+  ASSERT_EQ(a.run.exit_code, 0) << a.run.err;
+  ASSERT_EQ(b.run.exit_code, 0) << b.run.err;
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "captcha_00" + std::to_string(i) + ".png";
+    const Image with = read_png(a.dir / name), without = read_png(b.dir / name);
+    ASSERT_EQ(with.w, without.w);
+    // The text covers a good part of the image; everything else is the same view.
+    const int changed = differing_pixels(with, without);
+    EXPECT_GT(changed, 240 * 160 / 50) << name;
+    EXPECT_LT(changed, 240 * 160 / 2) << name;
+  }
+  const auto plain = nlohmann::json::parse(slurp(b.dir / "answers.json"));
+  EXPECT_FALSE(plain["text_rendered"].get<bool>());
+}
+
+TEST(Captcha, AnswersNameTheFilesAndTheSameSeedReproducesThem) {
+  NEED_GL();
+  const Batch& a = with_text();
+  const Batch& b = same_seed_again();
+  ASSERT_EQ(a.run.exit_code, 0) << a.run.err;
+  ASSERT_EQ(b.run.exit_code, 0) << b.run.err;
+  const std::string text = slurp(a.dir / "answers.json");
+  EXPECT_EQ(slurp(b.dir / "answers.json"), text);
+  const auto answers = nlohmann::json::parse(text);
+  EXPECT_EQ(answers["count"], 3);
+  EXPECT_EQ(answers["seed"], 11);
+  EXPECT_EQ(answers["size"], nlohmann::json::array({240, 160}));
+  EXPECT_TRUE(answers["text_rendered"].get<bool>());
+  ASSERT_EQ(answers["images"].size(), 3u);
+  int pngs = 0;
+  for (const auto& e : fs::directory_iterator(a.dir)) pngs += e.path().extension() == ".png";
+  EXPECT_EQ(pngs, 3);
+  for (const auto& [file, image] : answers["images"].items()) {
+    EXPECT_TRUE(fs::exists(a.dir / file)) << file;
+    EXPECT_FALSE(image["text"].get<std::string>().empty());
+    EXPECT_EQ(image["placement"]["curve"].size(), 3u);
+    const std::string mode = image["placement"]["mode"];
+    EXPECT_TRUE(mode == "emboss" || mode == "engrave") << mode;
+    EXPECT_EQ(mode == "emboss", image["placement"]["offset"].get<double>() > 0);
+    EXPECT_LE(image["view"]["max_view_angle_deg"].get<double>(),
+              answers["limits"]["max_view_angle_deg"].get<double>());
+    EXPECT_EQ(image["view"]["eye"].size(), 3u);
+    EXPECT_EQ(image["material"]["text_color"].size(), 3u);
+    EXPECT_EQ(image["light"]["key_offset"].size(), 3u);
+  }
+  // The images themselves are the same too.
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "captcha_00" + std::to_string(i) + ".png";
+    EXPECT_EQ(differing_pixels(read_png(a.dir / name), read_png(b.dir / name)), 0) << name;
+  }
+}
+
+TEST(Captcha, ABadWordListIsAnErrorNamingItAndWritesNothing) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
+  const fs::path dir = test::make_temp_dir("captcha_words_cli");
+  std::ofstream(dir / "words.txt") << "fine\ntwo words\n";
+  for (const std::string& list : {(dir / "words.txt").string(), (dir / "none.txt").string()}) {
+    const auto r = test::run_geotext("captcha --mesh " + bunny() + " --count 1 --words " + list +
+                                     " --out " + (dir / "out").string());
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("geotext captcha: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(list), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << r.err;
+  }
+}
+
+TEST(Captcha, BadFlagsAreInputErrors) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
+  const std::string base = "captcha --mesh " + bunny() + " --out /tmp/never_written_captcha ";
+  struct Case { std::string flags, message; };
+  for (const Case& c : {Case{"--size 12x4", "--size must be WxH"},
+                        Case{"--size 400", "--size must be WxH"},
+                        Case{"--seed -3", "--seed must be a whole number"},
+                        Case{"--seed 99999999999999999999", "--seed must be a whole number"},
+                        Case{"--count 0", "--count must be from 1"},
+                        Case{"--gl vulkan", "--gl must be auto, egl or glfw"},
+                        Case{"--colour red", "--colour"}}) {
+    const auto r = test::run_geotext(base + c.flags);
+    EXPECT_EQ(r.exit_code, 1) << c.flags;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.flags << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists("/tmp/never_written_captcha"));
+}
+
+// With no display for GLFW (and EGL not asked for), the verb says what it lacks and how to
+// get it, exits 1 and leaves no folder behind.
+TEST(Captcha, NoOpenGlIsAClearErrorAndWritesNothing) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
+  const fs::path dir = test::make_temp_dir("captcha_nogl");
+  const std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY '" + std::string(GEOTEXT_BINARY) +
+                          "' captcha --mesh " + bunny() + " --count 2 --gl glfw --out " +
+                          (dir / "out").string() + " 2>'" + (dir / "err.txt").string() + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string err = slurp(dir / "err.txt");
+  EXPECT_NE(err.find("geotext captcha: no OpenGL 3.3 context: GLFW: "), std::string::npos) << err;
+  EXPECT_NE(err.find("run under xvfb-run"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir / "out")) << err;
+}
+
+// The fallback: a hidden GLFW window on an X server.
+TEST(Captcha, TheGlfwFallbackRendersUnderXvfb) {
+  if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
+  if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path dir = test::make_temp_dir("captcha_glfw");
+  const std::string cmd = "xvfb-run -a -s '-screen 0 640x480x24' '" + std::string(GEOTEXT_BINARY) +
+                          "' captcha --mesh " + bunny() + " --count 1 --size 160x120 --gl glfw --out " +
+                          (dir / "out").string() + " >'" + (dir / "log.txt").string() + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir / "log.txt");
+  EXPECT_NE(slurp(dir / "log.txt").find("GLFW hidden window"), std::string::npos);
+  const Image img = read_png(dir / "out" / "captcha_000.png");
+  EXPECT_EQ(img.w, 160);
+  EXPECT_EQ(img.h, 120);
+  EXPECT_TRUE(fs::exists(dir / "out" / "answers.json"));
+}
+
+TEST(Captcha, ACliOnlyBuildSaysItNeedsTheEditor) {
+  if (GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built with the editor";
+  const auto r = test::run_geotext("captcha --mesh " + bunny() + " --out /tmp/x");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("GEOTEXT_BUILD_EDITOR=OFF"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace geotext
