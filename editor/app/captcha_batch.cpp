@@ -1,5 +1,6 @@
 #include "editor/app/captcha_batch.h"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -22,8 +23,8 @@ std::string image_file(int index) {
 
 CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& options,
                                 FontCache& fonts) {
-  if (options.count < 1) throw InputError("captcha: the count must be at least 1");
-  if (options.words.empty()) throw InputError("captcha: no words to draw from");
+  if (options.count < 1) throw InputError("the count must be at least 1");
+  if (options.words.empty()) throw InputError("no words to draw from");
   std::vector<std::string> installed;
   for (const std::string& spec : options.fonts) {
     try {
@@ -34,7 +35,7 @@ CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& 
     }
   }
   if (installed.empty())
-    throw FontError("captcha: none of its fonts is installed (Liberation Sans, Liberation "
+    throw FontError("none of the CAPTCHA fonts is installed (Liberation Sans, Liberation "
                     "Serif, DejaVu Sans: the Debian packages fonts-liberation2, fonts-dejavu-core)");
   const size_t distinct_words = std::set<std::string>(options.words.begin(), options.words.end()).size();
 
@@ -67,9 +68,15 @@ CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& 
     std::string reason = "no placement was tried";
     bool done = false;
     while (!done && image.draws < options.max_draws && image.builds < options.max_builds) {
+      // A model too curved for text of the first sizes gets smaller text: the camera comes
+      // closer by as much, so on screen it reads the same.
+      CaptchaLimits limits = options.limits;
+      const double shrink = std::pow(0.8, image.draws / 40);
+      limits.min_size *= shrink;
+      limits.max_size *= shrink;
       ++image.draws;
-      auto scene = draw_captcha_scene(mesh, surface, rng, word, font, width->second,
-                                      options.limits, options.width, options.height, &reason);
+      auto scene = draw_captcha_scene(mesh, surface, rng, word, font, width->second, limits,
+                                      options.width, options.height, &reason);
       if (!scene) continue;
       ++image.builds;
       PipelineResult result;
@@ -98,7 +105,7 @@ CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& 
       done = true;
     }
     if (!done)
-      throw InputError("captcha: no usable front-facing region for '" + word + "' (image " +
+      throw InputError("no usable front-facing region for '" + word + "' (image " +
                        std::to_string(i + 1) + ") on " + mesh.file + " after " +
                        std::to_string(image.draws) + " placements and " +
                        std::to_string(image.builds) + " builds; the last one: " + reason);

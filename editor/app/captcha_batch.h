@@ -43,7 +43,8 @@ struct CaptchaBatch {
 };
 
 // Plans every image: draws scenes (draw_captcha_scene) until one builds into a valid solid
-// (run_pipeline) whose view passes check_captcha_view. Deterministic for options.seed.
+// (run_pipeline) whose view passes check_captcha_view; after every 40 draws that did not,
+// the size range shrinks by a fifth. Deterministic for options.seed.
 // Throws InputError for count < 1 or no words, naming the word and the last reason when an
 // image finds no usable front-facing region within max_draws / max_builds, and FontError
 // when no font is installed or a word has a character the font lacks.

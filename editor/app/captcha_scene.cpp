@@ -83,6 +83,21 @@ Vec3 smooth_normal(const MeshGeometry& geom, const SurfacePoint& p) {
   return len > 1e-12 ? n / len : geom.frames[p.face].n;
 }
 
+Vec3 region_normal(const PipelineMesh& mesh, const SurfacePoint& p, double radius) {
+  const MeshGeometry& geom = mesh.geometry;
+  const Vec3 own = smooth_normal(geom, p), q = position(geom, p);
+  BBox box;
+  box.extend(q - Vec3(radius));
+  box.extend(q + Vec3(radius));
+  std::vector<int> faces;
+  mesh.query.faces_in_box(box, faces);
+  Vec3 sum(0.0);
+  for (int f : faces)
+    if (glm::dot(geom.frames[f].n, own) > 0.0) sum += geom.face_area[f] * geom.frames[f].n;
+  const double len = glm::length(sum);
+  return len > 0.0 ? sum / len : own;
+}
+
 CaptchaSurface make_captcha_surface(const MeshGeometry& geom) {
   CaptchaSurface s;
   s.cumulative_area.resize(geom.face_area.size());
@@ -179,7 +194,7 @@ std::optional<CaptchaScene> draw_captcha_scene(const PipelineMesh& mesh,
   const Vec3 eye = camera_eye(cam);
   for (const SurfacePoint& q : samples) {
     const Vec3 qp = position(geom, q);
-    if (angle_deg(eye - qp, smooth_normal(geom, q)) > limits.max_view_angle_deg)
+    if (angle_deg(eye - qp, region_normal(mesh, q, 0.25 * size)) > limits.max_view_angle_deg)
       return fail("the surface bends away from the view");
     if (!visible(mesh.query, eye, qp, 0.05 * size)) return fail("another part hides the region");
   }
@@ -281,7 +296,7 @@ CaptchaViewCheck check_captcha_view(const PipelineMesh& mesh, const CaptchaScene
       if (!(s.z > -1 && s.z < 1 && s.x >= mx && s.x <= width - mx && s.y >= my && s.y <= height - my))
         return fail("the text is not fully in frame");
       const SnapResult on = mesh.query.closest_point(q);
-      const double a = angle_deg(eye - on.position, smooth_normal(mesh.geometry, on.point));
+      const double a = angle_deg(eye - on.position, region_normal(mesh, on.point, 0.25 * text.scale));
       check.max_view_angle_deg = std::max(check.max_view_angle_deg, a);
       if (a > limits.max_view_angle_deg) return fail("the text is seen too obliquely");
       if (!visible(mesh.query, eye, on.position, tol)) return fail("another part hides the text");

@@ -21,7 +21,8 @@ namespace geotext::editor {
 // What makes a view readable. The world's up is +Y, as in the editor's camera.
 struct CaptchaLimits {
   double max_view_angle_deg = 45.0;  // between the direction to the eye and the surface
-                                     // normal, at every point of every glyph's box
+                                     // normal (region_normal over a quarter of the em
+                                     // size), at every point of every glyph's box
   double max_tilt_deg = 25.0;        // view direction from the region's normal (drawn below it)
   double max_pitch_deg = 60.0;       // camera above / below the horizon: regions facing
                                      // further up or down are not front-facing
@@ -90,5 +91,10 @@ CaptchaViewCheck check_captcha_view(const PipelineMesh& mesh, const CaptchaScene
 
 // Interpolated vertex normal of a surface point (unit).
 Vec3 smooth_normal(const MeshGeometry& geom, const SurfacePoint& p);
+// The surface's normal at the scale of a letter, which is what decides how obliquely a
+// reader sees it: the area-weighted mean of the face normals within `radius` of p (a cube)
+// that face the same side as p's own normal, so a scan's small bumps do not count and the
+// far side of a thin part does not cancel it. Unit; p's smooth normal when none is found.
+Vec3 region_normal(const PipelineMesh& mesh, const SurfacePoint& p, double radius);
 
 }  // namespace geotext::editor

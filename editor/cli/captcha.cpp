@@ -60,7 +60,7 @@ uint64_t parse_seed(const std::string& text) {
     } catch (const std::out_of_range&) {
     }
   }
-  throw InputError("captcha: --seed must be a whole number from 0 to 18446744073709551615 (got '" +
+  throw InputError("--seed must be a whole number from 0 to 18446744073709551615 (got '" +
                    text + "')");
 }
 
@@ -69,7 +69,7 @@ void parse_image_size(const std::string& text, editor::CaptchaOptions& opt) {
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
       w < 64 || h < 64 || w > 4096 || h > 4096)
-    throw InputError("captcha: --size must be WxH with 64..4096 pixels each, e.g. 400x240 (got '" +
+    throw InputError("--size must be WxH with 64..4096 pixels each, e.g. 400x240 (got '" +
                      text + "')");
   opt.width = w;
   opt.height = h;
@@ -81,14 +81,14 @@ int run_captcha(Args& args) {
   editor::CaptchaOptions opt;
   opt.count = args.integer("--count", 10);
   if (opt.count < 1 || opt.count > 100000)
-    throw InputError("captcha: --count must be from 1 to 100000");
+    throw InputError("--count must be from 1 to 100000");
   if (auto s = args.value("--seed")) opt.seed = parse_seed(*s);
   if (auto s = args.value("--size")) parse_image_size(*s, opt);
   const std::optional<std::string> words_file = args.value("--words");
   const bool no_text = args.flag("--no-text");
   const std::string gl = args.value("--gl").value_or("auto");
   args.finish();
-  const gui::GlBackend backend = gui::parse_gl_backend(gl, "captcha: --gl");
+  const gui::GlBackend backend = gui::parse_gl_backend(gl, "--gl");
   opt.words = words_file ? editor::load_captcha_words(*words_file) : editor::builtin_captcha_words();
   // The context first: without one nothing is computed, and nothing is written.
   gui::OffscreenGl context(backend);

@@ -65,7 +65,7 @@ TEST(CaptchaScene, TheSameSeedDrawsTheSameSceneAndOtherSeedsOthers) {
   EXPECT_EQ(again->look.text_color, first->look.text_color);
 
   int other = 0, differ = 0;
-  for (uint64_t s = seed; s < seed + 40; ++s)
+  for (uint64_t s = seed; s < seed + 100; ++s)
     if (auto o = draw(s, sphere())) {
       ++other;
       differ += o->item.curve[1].position != first->item.curve[1].position;
