@@ -22,7 +22,8 @@ std::string image_file(int index) {
 }  // namespace
 
 CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& options,
-                                FontCache& fonts) {
+                                FontCache& fonts,
+                                const std::function<void(const CaptchaImage&)>& on_image) {
   if (options.count < 1) throw InputError("the count must be at least 1");
   if (options.words.empty()) throw InputError("no words to draw from");
   std::vector<std::string> installed;
@@ -109,6 +110,10 @@ CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& 
                        std::to_string(i + 1) + ") on " + mesh.file + " after " +
                        std::to_string(image.draws) + " placements and " +
                        std::to_string(image.builds) + " builds; the last one: " + reason);
+    if (on_image) {
+      on_image(image);
+      image.patch = TextPatch{};
+    }
     batch.images.push_back(std::move(image));
   }
   return batch;

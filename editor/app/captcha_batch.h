@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,7 @@ struct CaptchaOptions {
 struct CaptchaImage {
   std::string file;            // "captcha_000.png"
   CaptchaScene scene;          // the word (scene.item.text), its placement, view and look
-  TextPatch patch;             // the built text on the base mesh
+  TextPatch patch;             // the built text on the base mesh (emptied after on_image)
   double max_view_angle_deg = 0;  // the largest eye-to-normal angle met on the text
   int draws = 0, builds = 0;   // tries it took
 };
@@ -45,11 +46,14 @@ struct CaptchaBatch {
 // Plans every image: draws scenes (draw_captcha_scene) until one builds into a valid solid
 // (run_pipeline) whose view passes check_captcha_view; after every 40 draws that did not,
 // the size range shrinks by a fifth. Deterministic for options.seed.
+// With `on_image`, each image is handed to it as soon as it is planned (to be drawn) and
+// its patch is then released, so a large batch holds one patch at a time.
 // Throws InputError for count < 1 or no words, naming the word and the last reason when an
 // image finds no usable front-facing region within max_draws / max_builds, and FontError
 // when no font is installed or a word has a character the font lacks.
 CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& options,
-                                FontCache& fonts);
+                                FontCache& fonts,
+                                const std::function<void(const CaptchaImage&)>& on_image = {});
 
 // The answers file (docs/CLI.md, "captcha"): per image file its text, placement, view,
 // light and material. `mesh` and `words` name the sources as the user gave them

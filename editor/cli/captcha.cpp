@@ -94,15 +94,27 @@ int run_captcha(Args& args) {
   gui::OffscreenGl context(backend);
   auto mesh = load_pipeline_mesh(mesh_path, /*start_base_check=*/false);
   FontCache fonts;
-  const editor::CaptchaBatch batch = editor::plan_captcha_batch(*mesh, opt, fonts);
-
   std::error_code ec;
-  fs::create_directories(out, ec);
+  const bool made_folder = !fs::exists(out, ec) && fs::create_directories(out, ec);
   if (ec) throw IoError("cannot make the folder " + out.string() + ": " + ec.message());
-  gui::write_captcha_images(*mesh, batch, opt.width, opt.height, out, !no_text);
-  const nlohmann::json answers = editor::captcha_answers_json(
-      batch, opt, mesh_path, words_file.value_or("built-in"), !no_text);
-  save_file_atomic(out / "answers.json", answers.dump(2) + "\n");
+  // Each image is drawn as soon as it is planned; when a later one fails, the ones this run
+  // wrote are taken back, so an error leaves no half batch.
+  std::vector<fs::path> written;
+  editor::CaptchaBatch batch;
+  try {
+    gui::CaptchaRenderer renderer(*mesh, opt.width, opt.height);
+    batch = editor::plan_captcha_batch(*mesh, opt, fonts, [&](const editor::CaptchaImage& image) {
+      renderer.write(image, out / image.file, !no_text);
+      written.push_back(out / image.file);
+    });
+    const nlohmann::json answers = editor::captcha_answers_json(
+        batch, opt, mesh_path, words_file.value_or("built-in"), !no_text);
+    save_file_atomic(out / "answers.json", answers.dump(2) + "\n");
+  } catch (...) {
+    for (const fs::path& p : written) fs::remove(p, ec);
+    if (made_folder) fs::remove(out, ec);  // only when empty
+    throw;
+  }
   std::printf("%zu images and answers.json in %s (seed %llu, %s)\n", batch.images.size(),
               out.string().c_str(), static_cast<unsigned long long>(opt.seed),
               context.description().c_str());

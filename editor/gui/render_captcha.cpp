@@ -11,11 +11,15 @@
 namespace geotext::gui {
 namespace {
 
+glm::vec4 rgba(const glm::dvec3& c) { return {glm::vec3(c), 1.0f}; }
+
+}  // namespace
+
 // A multisampled colour + depth target and a single-sampled one it resolves into, whose
 // pixels are read back.
-class Framebuffers {
+class CaptchaFramebuffers {
  public:
-  Framebuffers(int width, int height) {
+  CaptchaFramebuffers(int width, int height) {
     GLint max_samples = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     const GLsizei samples = std::clamp(max_samples, 0, 4);
@@ -38,12 +42,12 @@ class Framebuffers {
     glBindRenderbuffer(GL_RENDERBUFFER, 0);
     GEOTEXT_ASSERT(ms_complete && complete, "offscreen framebuffer incomplete");
   }
-  ~Framebuffers() {
+  ~CaptchaFramebuffers() {
     glDeleteFramebuffers(2, fbos_);
     glDeleteRenderbuffers(3, buffers_);
   }
-  Framebuffers(const Framebuffers&) = delete;
-  Framebuffers& operator=(const Framebuffers&) = delete;
+  CaptchaFramebuffers(const CaptchaFramebuffers&) = delete;
+  CaptchaFramebuffers& operator=(const CaptchaFramebuffers&) = delete;
 
   void bind_for_drawing() const { glBindFramebuffer(GL_FRAMEBUFFER, fbos_[0]); }
   std::vector<uint8_t> resolve_and_read(int width, int height) const {
@@ -61,33 +65,30 @@ class Framebuffers {
   GLuint fbos_[2] = {0, 0};        // multisampled, resolved
 };
 
-glm::vec4 rgba(const glm::dvec3& c) { return {glm::vec3(c), 1.0f}; }
+CaptchaRenderer::CaptchaRenderer(const PipelineMesh& mesh, int width, int height)
+    : mesh_(mesh), width_(width), height_(height), renderer_(std::make_unique<SceneRenderer>()),
+      target_(std::make_unique<CaptchaFramebuffers>(width, height)) {
+  renderer_->set_mesh(mesh.geometry, RenderSettings{}.crease_degrees);
+}
 
-}  // namespace
+CaptchaRenderer::~CaptchaRenderer() = default;
 
-void write_captcha_images(const PipelineMesh& mesh, const editor::CaptchaBatch& batch,
-                          int width, int height, const std::filesystem::path& dir,
-                          bool with_text) {
-  SceneRenderer renderer;
-  renderer.set_mesh(mesh.geometry, RenderSettings{}.crease_degrees);
-  Framebuffers target(width, height);
-  const Overlay no_overlay;
-  for (const editor::CaptchaImage& image : batch.images) {
-    const editor::CaptchaLook& look = image.scene.look;
-    RenderSettings s;
-    s.background = rgba(look.background);
-    s.base_color = rgba(look.base_color);
-    s.text_color = rgba(look.text_color);
-    s.key_offset = glm::vec3(look.key_offset);
-    s.light_color = glm::vec3(look.light_color);
-    if (with_text)
-      renderer.set_patch(image.patch, mesh.geometry);
-    else
-      renderer.clear_patch();
-    target.bind_for_drawing();
-    renderer.draw(image.scene.camera, width, height, s, no_overlay);
-    write_png(dir / image.file, width, height, target.resolve_and_read(width, height));
-  }
+void CaptchaRenderer::write(const editor::CaptchaImage& image, const std::filesystem::path& path,
+                            bool with_text) {
+  const editor::CaptchaLook& look = image.scene.look;
+  RenderSettings s;
+  s.background = rgba(look.background);
+  s.base_color = rgba(look.base_color);
+  s.text_color = rgba(look.text_color);
+  s.key_offset = glm::vec3(look.key_offset);
+  s.light_color = glm::vec3(look.light_color);
+  if (with_text)
+    renderer_->set_patch(image.patch, mesh_.geometry);
+  else
+    renderer_->clear_patch();
+  target_->bind_for_drawing();
+  renderer_->draw(image.scene.camera, width_, height_, s, Overlay{});
+  write_png(path, width_, height_, target_->resolve_and_read(width_, height_));
 }
 
 }  // namespace geotext::gui

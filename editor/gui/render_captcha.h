@@ -5,17 +5,36 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 
 #include "core/project/pipeline.h"
 #include "editor/app/captcha_batch.h"
 
 namespace geotext::gui {
 
-// Needs a current OpenGL 3.3 context (offscreen_gl.h). Writes dir/<image.file> for every
-// image, each atomically; with_text false draws the same views of the plain mesh (the
-// reference `--no-text` gives). Throws IoError naming a file that cannot be written.
-void write_captcha_images(const PipelineMesh& mesh, const editor::CaptchaBatch& batch,
-                          int width, int height, const std::filesystem::path& dir,
-                          bool with_text);
+class SceneRenderer;
+class CaptchaFramebuffers;
+
+// Needs a current OpenGL 3.3 context (offscreen_gl.h) for its whole life.
+class CaptchaRenderer {
+ public:
+  // Uploads the mesh once (O(mesh)).
+  CaptchaRenderer(const PipelineMesh& mesh, int width, int height);
+  ~CaptchaRenderer();
+  CaptchaRenderer(const CaptchaRenderer&) = delete;
+  CaptchaRenderer& operator=(const CaptchaRenderer&) = delete;
+
+  // Draws one planned image and writes it to `path` atomically; with_text false draws the
+  // same view of the plain mesh (the reference `--no-text` gives). Throws IoError naming
+  // the file when it cannot be written.
+  void write(const editor::CaptchaImage& image, const std::filesystem::path& path,
+             bool with_text);
+
+ private:
+  const PipelineMesh& mesh_;
+  int width_, height_;
+  std::unique_ptr<SceneRenderer> renderer_;
+  std::unique_ptr<CaptchaFramebuffers> target_;
+};
 
 }  // namespace geotext::gui

@@ -7,11 +7,14 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 
+#include "core/export/save_mesh.h"
+#include "core/mesh/make_shapes.h"
 #include "tests/support/test_support.h"
 
 namespace geotext {
@@ -54,42 +57,43 @@ int differing_pixels(const Image& a, const Image& b) {
 
 std::string bunny() { return (test::assets_dir() / "bunny.ply").string(); }
 
-// How to run geotext with a GL context here: directly (EGL), else under xvfb-run; empty
-// when neither works (the tests then skip).
-const std::string& gl_prefix() {
-  static const std::string prefix = [] {
-    const fs::path dir = test::make_temp_dir("captcha_probe");
-    const std::string args = "captcha --mesh " + bunny() + " --count 1 --size 64x64 --out " +
-                             (dir / "out").string();
-    if (test::run_geotext(args).exit_code == 0) return std::string(" ");
-    if (have_xvfb()) {
-      const std::string xvfb = "xvfb-run -a -s '-screen 0 640x480x24' ";
-      const std::string cmd = xvfb + "'" + GEOTEXT_BINARY + "' " + args + " >/dev/null 2>&1";
-      if (std::system(cmd.c_str()) == 0) return xvfb;
-    }
-    return std::string();
-  }();
-  return prefix;
-}
+// In a sanitizer build, leak checking is off for the processes that make a GL context:
+// Mesa's drivers leak a few bytes whose stacks LSan cannot attribute to them.
+const std::string kNoLeakCheck = "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" ";
+const std::string kXvfb = "xvfb-run -a -s '-screen 0 640x480x24' ";
 
-test::CommandResult run_with_gl(const std::string& args) {
-  // run_geotext quotes the binary itself; a prefix goes through the shell in front of it.
-  if (gl_prefix() == " ") return test::run_geotext(args);
+test::CommandResult run_shell(const std::string& prefix, const std::string& args) {
   const fs::path dir = test::make_temp_dir("captcha_run");
-  const std::string cmd = gl_prefix() + "'" + GEOTEXT_BINARY + "' " + args + " >'" +
+  const std::string cmd = kNoLeakCheck + prefix + "'" + GEOTEXT_BINARY + "' " + args + " >'" +
                           (dir / "out").string() + "' 2>'" + (dir / "err").string() + "' </dev/null";
   const int status = std::system(cmd.c_str());
   test::CommandResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(dir / "out");
   r.err = slurp(dir / "err");
   return r;
 }
 
+// How to run geotext with a GL context here: directly (EGL; an empty prefix), else under
+// xvfb-run; nullopt when neither works (the tests then skip).
+const std::optional<std::string>& gl_prefix() {
+  static const std::optional<std::string> prefix = []() -> std::optional<std::string> {
+    const fs::path dir = test::make_temp_dir("captcha_probe");
+    const std::string args = "captcha --mesh " + bunny() + " --count 1 --size 64x64 --out " +
+                             (dir / "out").string();
+    if (run_shell("", args).exit_code == 0) return "";
+    if (have_xvfb() && run_shell(kXvfb, args).exit_code == 0) return kXvfb;
+    return std::nullopt;
+  }();
+  return prefix;
+}
+
+test::CommandResult run_with_gl(const std::string& args) { return run_shell(*gl_prefix(), args); }
+
 #define NEED_GL()                                                                   \
   do {                                                                              \
     if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";           \
-    if (gl_prefix().empty())                                                        \
+    if (!gl_prefix())                                                               \
       GTEST_SKIP() << "no OpenGL 3.3 context: no EGL and no xvfb-run";              \
   } while (0)
 
@@ -192,6 +196,28 @@ TEST(Captcha, AnswersNameTheFilesAndTheSameSeedReproducesThem) {
   }
 }
 
+// A plate facing straight down offers no front-facing region: exit 1 naming the mesh, and
+// no folder left behind.
+TEST(Captcha, AMeshWithoutAFrontFacingRegionWritesNothing) {
+  NEED_GL();
+  const fs::path dir = test::make_temp_dir("captcha_down");
+  const Mesh plane = make_plane({.size_x = 4, .size_y = 4, .res_x = 8, .res_y = 8});
+  std::vector<Vec3> points;
+  for (auto v : plane.vertices()) {
+    const Vec3 p = to_glm(plane.point(v));
+    points.push_back({p.x, 0.0, p.y});  // normal +z turned to -y
+  }
+  std::vector<std::array<int, 3>> triangles;
+  for (auto f : plane.faces()) triangles.push_back(face_corners(plane, f));
+  save_mesh(dir / "down.ply", mesh_from_triangles(points, triangles));
+  const auto r = run_with_gl("captcha --mesh " + (dir / "down.ply").string() + " --count 2 --out " +
+                             (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("geotext captcha: no usable front-facing region"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("down.ply"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(Captcha, ABadWordListIsAnErrorNamingItAndWritesNothing) {
   if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
   const fs::path dir = test::make_temp_dir("captcha_words_cli");
@@ -246,11 +272,11 @@ TEST(Captcha, TheGlfwFallbackRendersUnderXvfb) {
   if (!GEOTEXT_WITH_EDITOR) GTEST_SKIP() << "built without the editor";
   if (!have_xvfb()) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path dir = test::make_temp_dir("captcha_glfw");
-  const std::string cmd = "xvfb-run -a -s '-screen 0 640x480x24' '" + std::string(GEOTEXT_BINARY) +
-                          "' captcha --mesh " + bunny() + " --count 1 --size 160x120 --gl glfw --out " +
-                          (dir / "out").string() + " >'" + (dir / "log.txt").string() + "' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir / "log.txt");
-  EXPECT_NE(slurp(dir / "log.txt").find("GLFW hidden window"), std::string::npos);
+  const auto r = run_shell(kXvfb, "captcha --mesh " + bunny() +
+                                     " --count 1 --size 160x120 --gl glfw --out " +
+                                     (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("GLFW hidden window"), std::string::npos) << r.out;
   const Image img = read_png(dir / "out" / "captcha_000.png");
   EXPECT_EQ(img.w, 160);
   EXPECT_EQ(img.h, 120);
