@@ -1,7 +1,7 @@
 #include "editor/app/captcha_batch.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 
@@ -13,10 +13,12 @@ namespace {
 
 nlohmann::json vec(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-std::string image_file(int index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "captcha_%03d.png", index);
-  return name;
+// captcha_000.png ...; wide enough for the batch, so that the names sort in order.
+std::string image_file(int index, int count) {
+  const size_t digits = std::max<size_t>(3, std::to_string(count - 1).size());
+  std::string number = std::to_string(index);
+  number.insert(0, digits - std::min(digits, number.size()), '0');
+  return "captcha_" + number + ".png";
 }
 
 }  // namespace
@@ -65,7 +67,7 @@ CaptchaBatch plan_captcha_batch(const PipelineMesh& mesh, const CaptchaOptions& 
     }
 
     CaptchaImage image;
-    image.file = image_file(i);
+    image.file = image_file(i, options.count);
     std::string reason = "no placement was tried";
     bool done = false;
     while (!done && image.draws < options.max_draws && image.builds < options.max_builds) {

@@ -32,7 +32,7 @@ struct CaptchaOptions {
 };
 
 struct CaptchaImage {
-  std::string file;            // "captcha_000.png"
+  std::string file;            // "captcha_000.png" (more digits from 1001 images on)
   CaptchaScene scene;          // the word (scene.item.text), its placement, view and look
   TextPatch patch;             // the built text on the base mesh (emptied after on_image)
   double max_view_angle_deg = 0;  // the largest eye-to-normal angle met on the text
