@@ -122,9 +122,9 @@ int run_captcha(Args& args) {
 }
 #else
 int run_captcha(Args&) {
-  throw InputError("captcha renders with the editor's renderer, and this geotext was built "
-                   "without the editor (GEOTEXT_BUILD_EDITOR=OFF); rebuild with "
-                   "-DGEOTEXT_BUILD_EDITOR=ON");
+  throw InputError("this verb needs the editor build: its images are drawn by the editor's "
+                   "renderer, and this geotext was built without the editor "
+                   "(GEOTEXT_BUILD_EDITOR=OFF); rebuild with -DGEOTEXT_BUILD_EDITOR=ON");
 }
 #endif
 
