@@ -11,10 +11,10 @@
 #include <sstream>
 
 #include <nlohmann/json.hpp>
-#include <stb/stb_image.h>
 
 #include "core/export/save_mesh.h"
 #include "core/mesh/make_shapes.h"
+#include "tests/support/png_image.h"
 #include "tests/support/test_support.h"
 
 namespace geotext {
@@ -30,21 +30,8 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-struct Image {
-  int w = 0, h = 0;
-  std::vector<unsigned char> px;  // RGB
-};
-
-Image read_png(const fs::path& p) {
-  Image img;
-  int n = 0;
-  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
-  if (data) {
-    img.px.assign(data, data + static_cast<size_t>(img.w) * img.h * 3);
-    stbi_image_free(data);
-  }
-  return img;
-}
+using test::Image;
+using test::read_png;
 
 // Pixels whose colour differs by more than 24 levels in some channel.
 int differing_pixels(const Image& a, const Image& b) {

@@ -7,13 +7,12 @@
 #include <fstream>
 #include <set>
 
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
 
 #include "core/export/save_mesh.h"
 #include "core/geodesic/surface_query.h"
 #include "core/mesh/make_shapes.h"
 #include "core/project/project.h"
+#include "tests/support/png_image.h"
 #include "tests/support/test_support.h"
 
 namespace geotext {
@@ -29,21 +28,8 @@ std::string xvfb_editor() {
          std::string(GEOTEXT_BINARY);
 }
 
-struct Image {
-  int w = 0, h = 0;
-  std::vector<unsigned char> px;  // RGB
-};
-
-Image read_png(const fs::path& p) {
-  Image img;
-  int n = 0;
-  unsigned char* data = stbi_load(p.c_str(), &img.w, &img.h, &n, 3);
-  if (data) {
-    img.px.assign(data, data + static_cast<size_t>(img.w) * img.h * 3);
-    stbi_image_free(data);
-  }
-  return img;
-}
+using test::Image;
+using test::read_png;
 
 fs::path sphere_project(const fs::path& dir, double offset) {
   Mesh sphere = make_icosphere({.radius = 1.0, .subdivisions = 4});
