@@ -30,6 +30,15 @@ void checkpoint(const PipelineOptions& options, PipelineStage stage, size_t item
 
 std::string item_name(size_t i) { return "items[" + std::to_string(i) + "]"; }
 
+// How a message names an item's content: its text in quotes, on one line (its lines joined
+// by " / "), or its logo's file name.
+std::string item_title(const std::string& text, const std::string& svg) {
+  if (!svg.empty()) return "logo " + std::filesystem::path(svg).filename().string();
+  std::string t = text;
+  for (size_t at; (at = t.find('\n')) != std::string::npos;) t.replace(at, 1, " / ");
+  return "\"" + t + "\"";
+}
+
 // Checks the numbers layout and build do not check against the mesh itself.
 void check_item(const ProjectItem& item, size_t index, double diagonal) {
   const std::string name = item_name(index);
@@ -116,8 +125,7 @@ void check_winding(const BuildReport& b, const MappedText& text, const ProjectIt
     glyphs += (glyphs.empty() ? "'" : ", '") + text.glyphs[g].text + "'";
   }
   const bool one = b.inconsistent_glyphs.size() == 1;
-  const std::string what = item.svg.empty() ? "\"" + item.text + "\"" : "logo " + item.svg.filename().string();
-  throw InputError(item_name(index) + " (" + what + "): the " +
+  throw InputError(item_name(index) + " (" + item_title(item.text, item.svg.string()) + "): the " +
                    (glyphs.empty() ? std::string("outlines of the text do")
                                    : (one ? "outline of glyph " : "outlines of glyphs ") +
                                          glyphs + (one ? " does" : " do")) +
@@ -154,10 +162,7 @@ void check_items_apart(const PipelineMesh& pm, PipelineResult& result, const Pip
     if (!report.items[i].valid_solid) {
       report.valid_solid = false;
       if (report.invalid_reason.empty())
-        report.invalid_reason = item_name(i) + " (" +
-                                (report.items[i].svg.empty()
-                                     ? "\"" + report.items[i].text + "\""
-                                     : "logo " + std::filesystem::path(report.items[i].svg).filename().string()) +
+        report.invalid_reason = item_name(i) + " (" + item_title(report.items[i].text, report.items[i].svg) +
                                 "): " +
                                 (report.items[i].invalid_reason.empty()
                                      ? std::string("the solid was not checked")

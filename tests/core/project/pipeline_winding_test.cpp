@@ -67,6 +67,13 @@ TEST(PipelineWinding, OutlineAroundTheTubeIsRefusedNamingItemAndGlyph) {
   EXPECT_NE(e.find("make the text smaller"), std::string::npos) << e;
 }
 
+// A text of several lines is named on one line, its lines joined by " / ".
+TEST(PipelineWinding, AMultiLineItemIsNamedOnOneLine) {
+  const std::string e = error_of(item_on_torus("H\nI", 0.9));
+  EXPECT_NE(e.find("items[0] (\"H / I\")"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+}
+
 // core/patch itself only reports it, with the glyphs, for the pipeline to name.
 TEST(PipelineWinding, BuildTextReportsTheGlyphsItCouldNotLabel) {
   auto pm = thin_torus();
