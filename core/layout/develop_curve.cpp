@@ -35,25 +35,13 @@ DevelopedFrame frame_on_segment(const CurveDevelopment& dev, int i, double s) {
   return f;
 }
 
-// sigma on [s.front(), s.back()], linear between breakpoints, slope 1 beyond them (theta
-// constant past the last midpoint of an open curve).
-double parallel_arc_in_loop(const CurveParallel& p, double s) {
-  if (s <= p.s.front()) return p.sigma.front() + (s - p.s.front());
-  if (s >= p.s.back()) return p.sigma.back() + (s - p.s.back());
-  const size_t k = size_t(std::upper_bound(p.s.begin(), p.s.end(), s) - p.s.begin());
-  const double t = (s - p.s[k - 1]) / (p.s[k] - p.s[k - 1]);
-  return p.sigma[k - 1] + t * (p.sigma[k] - p.sigma[k - 1]);
-}
-
-double parallel_inverse_in_loop(const CurveParallel& p, double sigma) {
-  if (sigma <= p.sigma.front()) return p.s.front() + (sigma - p.sigma.front());
-  if (sigma >= p.sigma.back()) return p.s.back() + (sigma - p.sigma.back());
-  // sigma increases along a parallel without cusps; past a cusp this finds one of the
-  // places, and the layout's fold test judges the glyph there.
-  const size_t k = size_t(std::upper_bound(p.sigma.begin(), p.sigma.end(), sigma) - p.sigma.begin());
-  const double d = p.sigma[k] - p.sigma[k - 1];
-  const double t = d > 0.0 ? (sigma - p.sigma[k - 1]) / d : 0.0;
-  return p.s[k - 1] + t * (p.s[k] - p.s[k - 1]);
+// The turning within one loop: linear between breakpoints, constant beyond them.
+double turning_in_loop(const CurveTurning& t, double s) {
+  if (s <= t.s.front()) return t.theta.front();
+  if (s >= t.s.back()) return t.theta.back();
+  const size_t k = size_t(std::upper_bound(t.s.begin(), t.s.end(), s) - t.s.begin());
+  const double u = (s - t.s[k - 1]) / (t.s[k] - t.s[k - 1]);
+  return t.theta[k - 1] + u * (t.theta[k] - t.theta[k - 1]);
 }
 
 }  // namespace
@@ -150,58 +138,77 @@ DevelopedFrame developed_frame(const CurveDevelopment& dev, double s) {
   return frame_on_segment(dev, segment_at(dev, s), s);
 }
 
-CurveParallel make_parallel(const CurveDevelopment& dev, double offset) {
-  CurveParallel p;
-  p.offset = offset;
-  p.length = dev.length;
-  p.closed = dev.closed;
+CurveTurning curve_turning(const CurveDevelopment& dev) {
+  CurveTurning t;
+  t.length = dev.length;
+  t.loop_turn = dev.loop_turn;
+  t.closed = dev.closed;
   const int count = static_cast<int>(dev.angle.size());
-  // theta at the midpoint of every segment with a length; sigma is linear between them.
-  std::vector<double> mid_s, mid_theta;
+  // The tangent angle at the midpoint of every segment with a length.
   for (int i = 0; i < count; ++i)
     if (dev.arc[i + 1] > dev.arc[i]) {
-      mid_s.push_back(0.5 * (dev.arc[i] + dev.arc[i + 1]));
-      mid_theta.push_back(dev.angle[i]);
+      t.s.push_back(0.5 * (dev.arc[i] + dev.arc[i + 1]));
+      t.theta.push_back(dev.angle[i]);
     }
-  if (mid_s.empty()) {
-    mid_s.push_back(0.0);
-    mid_theta.push_back(count ? dev.angle[0] : 0.0);
+  if (t.s.empty()) {
+    t.s.push_back(0.0);
+    t.theta.push_back(count ? dev.angle[0] : 0.0);
   }
   if (dev.closed) {
-    // One loop from s = 0 to s = length: theta across the seam runs from the last midpoint
-    // to the first one a loop later (loop_turn further on).
-    const double first_s = mid_s.front() + dev.length, first_theta = mid_theta.front() + dev.loop_turn;
-    const double last_s = mid_s.back(), last_theta = mid_theta.back();
-    const double t = first_s > last_s ? (dev.length - last_s) / (first_s - last_s) : 0.0;
-    const double seam_theta = last_theta + t * (first_theta - last_theta);
-    mid_s.insert(mid_s.begin(), 0.0);
-    mid_theta.insert(mid_theta.begin(), seam_theta - dev.loop_turn);
-    mid_s.push_back(dev.length);
-    mid_theta.push_back(seam_theta);
+    // One loop from s = 0 to s = length: the angle across the seam runs from the last
+    // midpoint to the first one a loop later (loop_turn further on).
+    const double first_s = t.s.front() + dev.length, first_theta = t.theta.front() + dev.loop_turn;
+    const double last_s = t.s.back(), last_theta = t.theta.back();
+    const double u = first_s > last_s ? (dev.length - last_s) / (first_s - last_s) : 0.0;
+    const double seam_theta = last_theta + u * (first_theta - last_theta);
+    t.s.insert(t.s.begin(), 0.0);
+    t.theta.insert(t.theta.begin(), seam_theta - dev.loop_turn);
+    t.s.push_back(dev.length);
+    t.theta.push_back(seam_theta);
   }
-  const double theta0 = mid_theta.front();
-  for (size_t k = 0; k < mid_s.size(); ++k) {
-    p.s.push_back(mid_s[k]);
-    p.sigma.push_back(mid_s[k] - offset * (mid_theta[k] - theta0));
-  }
-  p.loop_sigma = dev.length - offset * dev.loop_turn;
-  return p;
+  const double theta0 = t.theta.front();
+  for (double& a : t.theta) a -= theta0;
+  return t;
 }
 
-double parallel_arc(const CurveParallel& p, double s) {
-  if (p.closed && p.length > 0.0) {
-    const double loops = std::floor(s / p.length);
-    return loops * p.loop_sigma + parallel_arc_in_loop(p, s - loops * p.length);
+double turning_at(const CurveTurning& t, double s) {
+  if (t.closed && t.length > 0.0) {
+    const double loops = std::floor(s / t.length);
+    return loops * t.loop_turn + turning_in_loop(t, s - loops * t.length);
   }
-  return parallel_arc_in_loop(p, s);
+  return turning_in_loop(t, s);
 }
+
+double parallel_arc(const CurveParallel& p, double s) { return s - p.offset * turning_at(*p.turning, s); }
 
 double parallel_inverse(const CurveParallel& p, double sigma) {
-  if (p.closed && p.length > 0.0 && p.loop_sigma > 0.0) {
-    const double loops = std::floor((sigma - p.sigma.front()) / p.loop_sigma);
-    return loops * p.length + parallel_inverse_in_loop(p, sigma - loops * p.loop_sigma);
+  const CurveTurning& t = *p.turning;
+  auto sigma_at = [&](size_t k) { return t.s[k] - p.offset * t.theta[k]; };
+  double loops = 0.0;
+  const double loop_sigma = t.length - p.offset * t.loop_turn;
+  if (t.closed && t.length > 0.0 && loop_sigma > 0.0) {
+    loops = std::floor(sigma / loop_sigma);
+    sigma -= loops * loop_sigma;
   }
-  return parallel_inverse_in_loop(p, sigma);
+  const size_t n = t.s.size();
+  double s;
+  if (sigma <= sigma_at(0)) {
+    s = t.s[0] + (sigma - sigma_at(0));
+  } else if (sigma >= sigma_at(n - 1)) {
+    s = t.s[n - 1] + (sigma - sigma_at(n - 1));
+  } else {
+    // The first breakpoint past sigma. sigma increases along a parallel without cusps; past
+    // a cusp this finds one of the places, and the layout's fold test judges the glyph there.
+    size_t lo = 0, hi = n - 1;  // sigma_at(lo) < sigma < sigma_at(hi)
+    while (hi - lo > 1) {
+      const size_t mid = (lo + hi) / 2;
+      (sigma_at(mid) > sigma ? hi : lo) = mid;
+    }
+    const double d = sigma_at(hi) - sigma_at(lo);
+    const double u = d > 0.0 ? (sigma - sigma_at(lo)) / d : 0.0;
+    s = t.s[lo] + u * (t.s[hi] - t.s[lo]);
+  }
+  return loops * t.length + s;
 }
 
 double along_parallel(const CurveParallel* p, double s, double x) {

@@ -45,21 +45,27 @@ DevelopedFrame developed_frame(const CurveDevelopment& dev, double s);
 // The loop motion applied `loops` times (negative: its inverse); the identity on open curves.
 Vec2 apply_loops(const CurveDevelopment& dev, Vec2 p, int loops);
 
-// A parallel of the developed curve at signed distance `offset` along nu: the baseline of a
-// further line of multi-line text. Its arc length, as a function of the curve's, is
-// sigma(s) = s - offset * (theta(s) - theta(0)), theta the development's tangent angle (the
-// integral of kappa_g), interpolated between segment midpoints: piecewise linear, increasing
-// while offset * kappa_g < 1 (beyond that the parallel has a cusp). Beyond the ends of an
-// open curve theta is constant; a closed curve adds length - offset * loop_turn per loop.
-struct CurveParallel {
-  double offset = 0.0;       // mesh units; 0 is the curve itself
-  std::vector<double> s;     // breakpoints of sigma: curve arc lengths, increasing
-  std::vector<double> sigma; // sigma at each breakpoint
-  double length = 0.0;       // the curve's length (closed curves: one loop)
-  double loop_sigma = 0.0;   // closed curves: the parallel's length over one loop
+// The development's turning theta(s) - theta(0): the integral of kappa_g along the curve,
+// its tangent angle interpolated linearly between segment midpoints, constant beyond the
+// ends of an open curve; a closed curve turns loop_turn more per loop.
+struct CurveTurning {
+  std::vector<double> s;      // breakpoints: curve arc lengths, increasing (closed: 0 .. length)
+  std::vector<double> theta;  // the turning at each
+  double length = 0.0;        // the curve's length (closed: one loop)
+  double loop_turn = 0.0;
   bool closed = false;
 };
-CurveParallel make_parallel(const CurveDevelopment& dev, double offset);
+CurveTurning curve_turning(const CurveDevelopment& dev);  // O(samples)
+double turning_at(const CurveTurning& t, double s);
+
+// The parallel of the curve at signed distance `offset` along nu: the baseline of a further
+// line of multi-line text. Its arc length as a function of the curve's is
+// sigma(s) = s - offset * turning(s), piecewise linear and increasing while
+// offset * kappa_g < 1 (beyond that the parallel has a cusp).
+struct CurveParallel {
+  const CurveTurning* turning = nullptr;
+  double offset = 0.0;  // mesh units; 0 is the curve itself
+};
 double parallel_arc(const CurveParallel& p, double s);       // sigma(s)
 double parallel_inverse(const CurveParallel& p, double sigma);  // the s with sigma(s) = sigma
 // The curve arc length whose normal meets the parallel `x` further along it than the normal

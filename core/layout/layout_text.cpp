@@ -166,12 +166,9 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
   const double width_em = *std::max_element(line_width.begin(), line_width.end());
   if (!(width_em > 0)) throw InputError("the text has no width (every glyph has zero advance)");
 
-  // How much longer than the curve (per unit of scale) each line's parallel is over [a, b]:
-  // sigma(b) - sigma(a) = (b - a) - y * scale * (theta(b) - theta(a)).
-  const CurveParallel unit_parallel = make_parallel(dev, 1.0);
-  auto turning = [&](double a, double b) {  // theta(b) - theta(a)
-    return (b - parallel_arc(unit_parallel, b)) - (a - parallel_arc(unit_parallel, a));
-  };
+  // Further lines lie on parallels of the curve, measured by its turning (develop_curve.h):
+  // over [a, b] a parallel is (b - a) - y * scale * (turning(b) - turning(a)) long.
+  const CurveTurning turning = line_count > 1 ? curve_turning(dev) : CurveTurning{};
   double scale = opt.size;
   if (opt.fit) {
     const double avail = curve.closed ? L : L - opt.start;
@@ -180,14 +177,16 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     scale = avail / width_em;
     // A further line on the outside of a bend has more room, inside less: each line fits
     // its own parallel, w * scale <= avail - y * scale * turning.
-    const double turn = curve.closed ? dev.loop_turn : turning(opt.start, L);
-    for (int li = 1; li < line_count; ++li) {
-      const double need = line_width[li] + line_y[li] * turn;
-      if (need > 0) scale = std::min(scale, avail / need);
+    if (line_count > 1) {
+      const double turn = curve.closed ? dev.loop_turn : turning_at(turning, L) - turning_at(turning, opt.start);
+      for (int li = 1; li < line_count; ++li) {
+        const double need = line_width[li] + line_y[li] * turn;
+        if (need > 0) scale = std::min(scale, avail / need);
+      }
     }
   }
   std::vector<CurveParallel> parallels(line_count);
-  for (int li = 1; li < line_count; ++li) parallels[li] = make_parallel(dev, line_y[li] * scale);
+  for (int li = 1; li < line_count; ++li) parallels[li] = {&turning, line_y[li] * scale};
 
   // Where each line starts along its own baseline (line 0: the curve), aligned in its
   // reading order; every line must fit on its parallel.
@@ -219,7 +218,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
       continue;
     }
     const CurveParallel& par = parallels[li];
-    const double lo = parallel_arc(par, 0.0), hi = curve.closed ? lo + par.loop_sigma : parallel_arc(par, L);
+    const double lo = parallel_arc(par, 0.0), hi = parallel_arc(par, L);  // closed: one loop
     // As line 0: `start` in from the aligned end; with fit, the lines share [start, end].
     const double a = opt.fit ? parallel_arc(par, opt.start) : lo, shift = opt.fit ? 0.0 : opt.start;
     const double start = align == Align::Start ? a + shift

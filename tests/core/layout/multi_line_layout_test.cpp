@@ -166,6 +166,50 @@ TEST(MultiLineLayout, ArcLinesKeepTheirAdvancesOnTheirOwnCircle) {
   }
 }
 
+// A closed circle, counter-clockwise: line 2 runs round the concentric circle of radius
+// R + d, 2 pi (R + d) long, and its glyphs keep their advances along it.
+TEST(MultiLineLayout, ClosedCircleLinesGoRoundTheirOwnCircle) {
+  const Mesh mesh = make_plane({.size_x = 20, .size_y = 20, .res_x = 80, .res_y = 80});
+  const MeshGeometry g = make_mesh_geometry(mesh);
+  const double R = 5.0;
+  std::vector<Vec3> ring;
+  for (int i = 0; i < 24; ++i) {
+    const double a = 2 * std::numbers::pi * i / 24.0;
+    ring.emplace_back(R * std::cos(a), R * std::sin(a), 0.0);
+  }
+  CurveOptions co;
+  co.closed = true;
+  const PlacementCurve curve = make_placement_curve(g, surface_points(g, ring), co);
+  const GlyphRun run = test::shape("HHHH\nHHHH");
+  LayoutOptions opt;
+  opt.size = 0.8;
+  opt.mapping = Mapping::Dynamic;
+  const MappedText mt = layout_text(g, curve, run, opt);
+  const double d = run.line_height * opt.size, adv = run.glyphs[0].advance.x * opt.size;
+  auto angle = [](Vec3 p) { return std::atan2(p.y, p.x); };
+  // Line 2's origins, three advances apart along its circle (the curve through 24 points is
+  // a circle to within a fraction of a percent, so the angle is taken over the whole line).
+  double turn = angle(mt.glyphs[7].origin_position) - angle(mt.glyphs[4].origin_position);
+  if (turn < 0) turn += 2 * std::numbers::pi;
+  EXPECT_NEAR(turn * (R + d), 3 * adv, 1e-2 * adv);
+  // A second line longer than the curve itself fits its longer circle; longer still, it
+  // does not: "line 2 of the text needs".
+  LayoutOptions big = opt;
+  big.size = 2.0;
+  const double circle = 2 * std::numbers::pi * (R + run.line_height * big.size);
+  const double h_adv = run.glyphs[0].advance.x * big.size;
+  auto line_of = [](int n) { return "H\n" + std::string(size_t(n), 'H'); };
+  const int fits = int(0.94 * circle / h_adv), too_many = int(1.06 * circle / h_adv) + 1;
+  ASSERT_GT(fits * h_adv, 2 * std::numbers::pi * R) << "the fixture must need the outer circle";
+  EXPECT_NO_THROW(layout_text(g, curve, test::shape(line_of(fits)), big));
+  try {
+    layout_text(g, curve, test::shape(line_of(too_many)), big);
+    ADD_FAILURE() << "a line longer than its circle was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2 of the text needs"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MultiLineLayout, TightLinesCollideAcrossLines) {
   const Mesh mesh = make_plane({.size_x = 20, .size_y = 12, .res_x = 40, .res_y = 24});
   const MeshGeometry g = make_mesh_geometry(mesh);
