@@ -177,6 +177,12 @@ json vec3_json(const Vec3& v) { return json::array({v.x, v.y, v.z}); }
 
 }  // namespace
 
+json variations_json(const std::vector<FontVariation>& variations) {
+  json v = json::object();
+  for (const FontVariation& a : variations) v[a.axis] = a.value;
+  return v;
+}
+
 const char* to_string(OffsetNormals m) {
   for (const auto& [name, mode] : kNormalModes)
     if (mode == m) return name;
@@ -255,13 +261,10 @@ json project_to_json(const Project& project, const std::filesystem::path& base_d
     else
       o["svg"] = std::filesystem::proximate(item.svg, base_dir).generic_string();
     o["font"] = item.font;
-    if (item.variations.empty()) {
+    if (item.variations.empty())
       o.erase("variations");
-    } else {
-      json v = json::object();
-      for (const FontVariation& a : item.variations) v[a.axis] = a.value;
-      o["variations"] = std::move(v);
-    }
+    else
+      o["variations"] = variations_json(item.variations);
     o["line_spacing"] = item.line_spacing;
     o["size"] = item.size;
     o["fit"] = item.fit;

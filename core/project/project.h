@@ -75,6 +75,10 @@ void save_project(const std::filesystem::path& path, const Project& project);
 // The JSON that save_project writes: extra keys first, then the known keys over them.
 nlohmann::json project_to_json(const Project& project, const std::filesystem::path& base_dir);
 
+// Axis values as JSON, {"wght": 700, "wdth": 80}: the project file's `variations` and the
+// form every `--json` output gives them in.
+nlohmann::json variations_json(const std::vector<FontVariation>& variations);
+
 const char* to_string(OffsetNormals m);  // "smooth" | "vertex" | "average"
 // "smooth" | "vertex" | "average"; InputError otherwise.
 OffsetNormals parse_offset_normals(const std::string& text);

@@ -34,12 +34,18 @@ glm::dmat4 projection_matrix(const Camera& c, double aspect) {
   return glm::perspective(c.fov_y, aspect, near_plane(c), far_plane(c));
 }
 
+void camera_screen_axes(const Camera& c, Vec3& right, Vec3& up) {
+  const Vec3 f = camera_forward(c);
+  right = glm::normalize(glm::cross(f, Vec3(0, 1, 0)));
+  up = glm::cross(right, f);
+}
+
 Ray cursor_ray(const Camera& c, double x, double y, double width, double height) {
   double aspect = width / std::max(height, 1.0);
   double nx = 2 * x / width - 1, ny = 1 - 2 * y / height;
   Vec3 f = camera_forward(c);
-  Vec3 r = glm::normalize(glm::cross(f, Vec3(0, 1, 0)));
-  Vec3 u = glm::cross(r, f);
+  Vec3 r, u;
+  camera_screen_axes(c, r, u);
   double h = std::tan(c.fov_y / 2);
   Ray ray;
   if (c.ortho) {
@@ -70,9 +76,8 @@ void orbit(Camera& c, double dx_px, double dy_px) {
 
 void pan(Camera& c, double dx_px, double dy_px, double viewport_height) {
   double world_per_px = 2 * c.distance * std::tan(c.fov_y / 2) / std::max(viewport_height, 1.0);
-  Vec3 f = camera_forward(c);
-  Vec3 r = glm::normalize(glm::cross(f, Vec3(0, 1, 0)));
-  Vec3 u = glm::cross(r, f);
+  Vec3 r, u;
+  camera_screen_axes(c, r, u);
   c.target += (-dx_px * r + dy_px * u) * world_per_px;
 }
 

@@ -26,6 +26,8 @@ struct Ray {
 
 Vec3 camera_eye(const Camera& c);
 Vec3 camera_forward(const Camera& c);  // unit, eye -> target
+// The screen's right and up directions in the world (world +Y is up on screen).
+void camera_screen_axes(const Camera& c, Vec3& right, Vec3& up);
 glm::dmat4 view_matrix(const Camera& c);
 glm::dmat4 projection_matrix(const Camera& c, double aspect);
 // The ray through pixel (x, y) of a width x height viewport (y down, pixel units).

@@ -60,13 +60,6 @@ glm::dvec3 hsv(double h_deg, double s, double v) {
   return rgb + m;
 }
 
-// Camera basis: right and up on screen (Y up), as editor/app/camera.cpp's cursor_ray.
-void screen_axes(const Camera& cam, Vec3& right, Vec3& up) {
-  const Vec3 f = camera_forward(cam);
-  right = glm::normalize(glm::cross(f, Vec3(0, 1, 0)));
-  up = glm::cross(right, f);
-}
-
 double distance_for_width(const Camera& cam, double world_width, double fraction, int width,
                           int height) {
   const double aspect = double(width) / std::max(height, 1);
@@ -161,7 +154,7 @@ std::optional<CaptchaScene> draw_captcha_scene(const PipelineMesh& mesh,
   // The text runs along screen right on the surface (T x N = n: it then stands upright,
   // docs/ARCHITECTURE.md conventions), turned a little.
   Vec3 right, up;
-  screen_axes(cam, right, up);
+  camera_screen_axes(cam, right, up);
   Vec3 T = right - glm::dot(right, n) * n;
   if (glm::length(T) < 0.3) return fail("the surface is seen edge-on");
   T = glm::normalize(T);
@@ -253,7 +246,7 @@ void fit_captcha_camera(CaptchaScene& scene, const MappedText& text, int width, 
   const std::vector<Vec3> pts = text_points(text);
   if (pts.empty()) return;
   Vec3 right, up;
-  screen_axes(cam, right, up);
+  camera_screen_axes(cam, right, up);
   double r0 = std::numeric_limits<double>::infinity(), r1 = -r0, u0 = r0, u1 = -r0;
   for (const Vec3& q : pts) {
     const double r = glm::dot(q - cam.target, right), u = glm::dot(q - cam.target, up);

@@ -2,7 +2,9 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 #include "core/base/errors.h"
 
@@ -96,6 +98,30 @@ void Args::finish() const {
       throw InputError(command_ + ": unknown option " + t + " (see geotext " + command_ + " --help)");
     throw InputError(command_ + ": unexpected argument '" + t + "' (see geotext " + command_ + " --help)");
   }
+}
+
+void read_text_or_logo(Args& args, std::string_view verb, ProjectItem& item) {
+  const std::string v(verb);
+  const auto text = args.value("--text");
+  const auto svg = args.value("--svg");
+  if (text && svg) throw InputError(v + ": give either --text or --svg, not both");
+  if (!text && !svg) throw InputError(v + ": give the text (--text T) or a logo (--svg LOGO.svg)");
+  if (svg && svg->empty()) throw InputError(v + ": --svg needs a file name");
+  item.text = text.value_or("");
+  if (svg) item.svg = std::filesystem::absolute(*svg).lexically_normal();
+}
+
+std::pair<int, int> parse_image_size(std::string_view text, std::string_view what, int min_px,
+                                     int max_px, std::string_view example) {
+  const std::string t(text);
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(t.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
+      w < min_px || h < min_px || w > max_px || h > max_px)
+    throw InputError(std::string(what) + " must be WxH with " + std::to_string(min_px) + ".." +
+                     std::to_string(max_px) + " pixels each, e.g. " + std::string(example) +
+                     " (got '" + t + "')");
+  return {w, h};
 }
 
 double parse_number(std::string_view text, std::string_view what) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/base/types.h"
@@ -45,5 +46,12 @@ std::vector<Vec3> parse_points(std::string_view text, std::string_view what);
 // The same points as a project item's curve, each to be snapped from its position.
 std::vector<ProjectCurvePoint> parse_curve_points(std::string_view text, std::string_view what);
 double parse_number(std::string_view text, std::string_view what);
+// What an item lays out, from `--text T` or `--svg LOGO.svg` (exactly one; the logo path made
+// absolute); `verb` begins the messages ("emboss: give either --text or --svg, not both").
+void read_text_or_logo(Args& args, std::string_view verb, ProjectItem& item);
+// An image size "WxH" (or "WXH"), each side min_px..max_px; `what` names the option and
+// `example` shows a good value in the message.
+std::pair<int, int> parse_image_size(std::string_view text, std::string_view what, int min_px,
+                                     int max_px, std::string_view example);
 
 }  // namespace geotext::cli

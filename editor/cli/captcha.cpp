@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <tuple>
 
 #include "core/base/errors.h"
 #include "core/export/save_file_atomic.h"
@@ -64,17 +65,6 @@ uint64_t parse_seed(const std::string& text) {
                    text + "')");
 }
 
-void parse_image_size(const std::string& text, editor::CaptchaOptions& opt) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      w < 64 || h < 64 || w > 4096 || h > 4096)
-    throw InputError("--size must be WxH with 64..4096 pixels each, e.g. 400x240 (got '" +
-                     text + "')");
-  opt.width = w;
-  opt.height = h;
-}
-
 int run_captcha(Args& args) {
   const std::string mesh_path = args.required("--mesh");
   const fs::path out = args.required("--out");
@@ -83,7 +73,8 @@ int run_captcha(Args& args) {
   if (opt.count < 1 || opt.count > 100000)
     throw InputError("--count must be from 1 to 100000");
   if (auto s = args.value("--seed")) opt.seed = parse_seed(*s);
-  if (auto s = args.value("--size")) parse_image_size(*s, opt);
+  if (auto s = args.value("--size"))
+    std::tie(opt.width, opt.height) = parse_image_size(*s, "--size", 64, 4096, "400x240");
   const std::optional<std::string> words_file = args.value("--words");
   const bool no_text = args.flag("--no-text");
   const std::string gl = args.value("--gl").value_or("auto");

@@ -75,13 +75,7 @@ Exit code 0 on success, 1 on bad input with one message on stderr.)";
 int run_emboss(Args& args) {
   const std::string mesh_path = args.required("--mesh");
   ProjectItem item;
-  const auto text = args.value("--text");
-  const auto svg = args.value("--svg");
-  if (text && svg) throw InputError("emboss: give either --text or --svg, not both");
-  if (!text && !svg) throw InputError("emboss: give the text (--text T) or a logo (--svg LOGO.svg)");
-  if (svg && svg->empty()) throw InputError("emboss: --svg needs a file name");
-  item.text = text.value_or("");
-  if (svg) item.svg = std::filesystem::absolute(*svg).lexically_normal();
+  read_text_or_logo(args, "emboss", item);
   const std::string curve_text = args.required("--curve");
   item.font = args.value("--font").value_or("");
   if (auto v = args.value("--variation")) item.variations = parse_font_variations(*v);

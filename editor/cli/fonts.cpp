@@ -5,6 +5,7 @@
 
 #include "core/base/errors.h"
 #include "core/font/font.h"
+#include "core/project/project.h"
 #include "editor/cli/verb.h"
 
 namespace geotext::cli {
@@ -20,11 +21,8 @@ nlohmann::json variable_face_json(const std::string& file, int index) {
       v["axes"].push_back({{"tag", a.tag}, {"name", a.name}, {"min", a.min},
                            {"default", a.default_value}, {"max", a.max}, {"hidden", a.hidden}});
     v["named_instances"] = nlohmann::json::array();
-    for (const FontNamedInstance& n : font.named_instances()) {
-      nlohmann::json coords = nlohmann::json::object();
-      for (const FontVariation& c : n.coordinates) coords[c.axis] = c.value;
-      v["named_instances"].push_back({{"name", n.name}, {"coordinates", std::move(coords)}});
-    }
+    for (const FontNamedInstance& n : font.named_instances())
+      v["named_instances"].push_back({{"name", n.name}, {"coordinates", variations_json(n.coordinates)}});
   } catch (const FontError& e) {
     v["error"] = e.what();
   }

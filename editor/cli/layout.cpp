@@ -30,12 +30,8 @@ void check_output(const std::string& option, const std::filesystem::path& p) {
 
 int run_layout(Args& args) {
   const std::string mesh_path = args.required("--mesh");
-  const std::optional<std::string> text_arg = args.value("--text");
-  const std::optional<std::string> svg = args.value("--svg");
-  if (text_arg && svg) throw InputError("layout: give either --text or --svg, not both");
-  if (!text_arg && !svg) throw InputError("layout: give the text (--text T) or a logo (--svg LOGO.svg)");
-  if (svg && svg->empty()) throw InputError("layout: --svg needs a file name");
-  const std::string text = text_arg.value_or("");
+  ProjectItem item;
+  read_text_or_logo(args, "layout", item);
   const std::string curve_text = args.required("--curve");
   const std::string font_spec = args.value("--font").value_or("");
   std::vector<FontVariation> variations;
@@ -54,9 +50,6 @@ int run_layout(Args& args) {
   args.finish();
 
   if (size && fit) throw InputError("give either --size or --fit, not both");
-  ProjectItem item;
-  item.text = text;
-  if (svg) item.svg = std::filesystem::absolute(*svg).lexically_normal();
   item.font = font_spec;
   item.variations = variations;
   item.fit = fit || !size;
@@ -68,7 +61,7 @@ int run_layout(Args& args) {
   item.line_spacing = line_spacing;
   item.samples = samples;
   item.closed = closed;
-  if (!svg && text.empty()) throw InputError("--text is empty");
+  if (item.svg.empty() && item.text.empty()) throw InputError("--text is empty");
   check_output("--outlines", outlines_path);
   if (report_path) {
     check_output("--report", *report_path);
@@ -101,14 +94,10 @@ int run_layout(Args& args) {
   warnings.insert(warnings.end(), mt.warnings.begin(), mt.warnings.end());
 
   json outlines = outlines_to_json(geom, mt);
-  outlines["text"] = text;
-  outlines["svg"] = svg ? json(item.svg.string()) : json(nullptr);
+  outlines["text"] = item.text;
+  outlines["svg"] = item.svg.empty() ? json(nullptr) : json(item.svg.string());
   outlines["font"] = {{"family", font.family()}, {"style", font.style()}, {"file", font.file()}};
-  if (!item.variations.empty()) {
-    json v = json::object();
-    for (const FontVariation& a : font.variations()) v[a.axis] = a.value;
-    outlines["font"]["variations"] = std::move(v);
-  }
+  if (!item.variations.empty()) outlines["font"]["variations"] = variations_json(font.variations());
   outlines["mapping"] = to_string(item.mapping);
   outlines["start_s"] = mt.start_s;
   outlines["text_length"] = mt.text_length;

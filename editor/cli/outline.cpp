@@ -14,6 +14,7 @@
 #include "core/base/errors.h"
 #include "core/font/font.h"
 #include "core/font/shape_text.h"
+#include "core/project/project.h"
 #include "editor/cli/verb.h"
 
 namespace geotext::cli {
@@ -30,11 +31,7 @@ nlohmann::json run_json(const std::string& text, const Font& font, const GlyphRu
   out["text"] = text;
   out["font"] = {{"family", font.family()}, {"style", font.style()}, {"file", font.file()},
                  {"face_index", font.face_index()}, {"units_per_em", font.units_per_em()}};
-  if (!font.variations().empty()) {
-    nlohmann::json v = nlohmann::json::object();
-    for (const FontVariation& a : font.variations()) v[a.axis] = a.value;
-    out["font"]["variations"] = std::move(v);
-  }
+  if (!font.variations().empty()) out["font"]["variations"] = variations_json(font.variations());
   out["right_to_left"] = run.right_to_left;
   out["width"] = run.width;
   out["ascender"] = run.ascender;

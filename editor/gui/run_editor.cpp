@@ -14,12 +14,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <tuple>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/base/errors.h"
 #include "editor/app/autosave.h"
+#include "editor/cli/args.h"
 #include "editor/gui/editor_app.h"
 
 namespace geotext::gui {
@@ -45,14 +47,7 @@ EditorArgs parse_args(const std::vector<std::string>& args) {
     if (t == "--screenshot") {
       a.screenshot = next("--screenshot");
     } else if (t == "--size") {
-      std::string v = next("--size");
-      int w = 0, h = 0;
-      char x = 0;
-      if (std::sscanf(v.c_str(), "%d%c%d", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w < 16 ||
-          h < 16 || w > 8192 || h > 8192)
-        throw InputError("--size must be WxH with 16..8192 pixels each, e.g. 1600x1000 (got '" +
-                         v + "')");
-      a.width = w, a.height = h;
+      std::tie(a.width, a.height) = cli::parse_image_size(next("--size"), "--size", 16, 8192, "1600x1000");
     } else if (t == "--crease") {
       const std::string v = next("--crease");
       char* end = nullptr;
