@@ -3,29 +3,18 @@
 // solid whatever GeoText's own checks say.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "tests/support/test_support.h"
+#include "tests/tools/judge_solid.h"
 
 namespace geotext {
 namespace {
 
 namespace fs = std::filesystem;
-
-nlohmann::json judge(const fs::path& mesh, const fs::path& out) {
-  const std::string cmd = std::string("'") + GEOTEXT_CHECK_SOLID + "' '" + mesh.string() + "' >'" +
-                          out.string() + "' 2>&1";
-  if (std::system(cmd.c_str()) == -1) return nlohmann::json();
-  std::ifstream in(out);
-  std::string line;
-  std::getline(in, line);
-  return nlohmann::json::parse(line, nullptr, false);
-}
 
 TEST(LogoSolid, LogoOnTheBunnyIsAValidClosedSolid) {
   const fs::path dir = test::make_temp_dir("logo_solid");
@@ -38,7 +27,7 @@ TEST(LogoSolid, LogoOnTheBunnyIsAValidClosedSolid) {
                                      " --size 1.3 --offset " + std::string(offset) + " --out '" +
                                      out.string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    const nlohmann::json j = judge(out, dir / "judge.json");
+    const nlohmann::json j = test::judge_solid(out, dir / "judge.json");
     EXPECT_EQ(j.value("valid", false), true) << j.dump();
     EXPECT_EQ(j.value("closed", false), true) << j.dump();
   }

@@ -13,6 +13,7 @@
 #include "core/mesh/load_mesh.h"
 #include "core/mesh/mesh_info.h"
 #include "tests/support/test_support.h"
+#include "tests/tools/judge_solid.h"
 
 namespace geotext {
 namespace {
@@ -28,13 +29,7 @@ class TextFeaturesSolid : public ::testing::Test {
   static std::string bunny() { return "'" + std::string(GEOTEXT_SOURCE_DIR) + "/assets/bunny.ply'"; }
 
   nlohmann::json judge(const std::string& name) {
-    const fs::path out = dir_ / (name + ".judge");
-    const std::string cmd = std::string("'") + GEOTEXT_CHECK_SOLID + "' " + q(name) + " >'" + out.string() + "' 2>&1";
-    if (std::system(cmd.c_str()) == -1) return nlohmann::json();
-    std::ifstream in(out);
-    std::string line;
-    std::getline(in, line);
-    return nlohmann::json::parse(line, nullptr, false);
+    return test::judge_solid(dir_ / name, dir_ / (name + ".judge"));
   }
   std::string read(const std::string& name) const {
     std::ifstream in(dir_ / name, std::ios::binary);

@@ -14,6 +14,7 @@
 
 #include "core/export/write_3mf.h"
 #include "tests/support/test_support.h"
+#include "tests/tools/judge_solid.h"
 
 namespace geotext {
 namespace {
@@ -44,13 +45,7 @@ class ThreeMfSolid : public ::testing::Test {
       for (const Vec3& p : part.vertices) o << p.x << " " << p.y << " " << p.z << "\n";
       for (const auto& t : part.triangles) o << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
     }
-    const std::string cmd = std::string("'") + GEOTEXT_CHECK_SOLID + "' '" + off.string() + "' >'" +
-                            out.string() + "' 2>&1";
-    if (std::system(cmd.c_str()) == -1) return nlohmann::json();
-    std::ifstream in(out);
-    std::string line;
-    std::getline(in, line);
-    return nlohmann::json::parse(line, nullptr, false);
+    return test::judge_solid(off, out);
   }
 
   fs::path dir_;
