@@ -10,7 +10,7 @@ $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config git ccache \
   libglm-dev libopenmesh-dev libembree-dev libtinygltf-dev nlohmann-json3-dev libstb-dev \
   libfreetype-dev libharfbuzz-dev libfribidi-dev libfontconfig-dev libcgal-dev libgmp-dev libmpfr-dev \
-  lib3mf-dev \
+  lib3mf-dev libsvgpp-dev libxml2-dev libboost-dev libtbb-dev \
   libglfw3-dev libimgui-dev libepoxy-dev libgl-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   fonts-liberation2 fonts-dejavu-core fonts-urw-base35 fonts-inter-variable fontconfig \
