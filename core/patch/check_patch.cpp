@@ -187,6 +187,29 @@ std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const 
   return out;
 }
 
+std::vector<PatchIntersection> find_patch_parts_meeting(const Mesh& base, const TextPatch& patch,
+                                                        const std::vector<int>& part_of_face,
+                                                        const std::atomic<bool>* cancel) {
+  GEOTEXT_ASSERT(part_of_face.size() == patch.faces.size(), "find_patch_parts_meeting: one part per face");
+  const int nb = patch.base_vertex_count;
+  std::vector<Vec3> pos;
+  std::unordered_map<int, int> local;
+  std::vector<std::array<int, 3>> tris;
+  tris.reserve(patch.faces.size());
+  for (const auto& t : patch.faces) {
+    std::array<int, 3> l;
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = local.emplace(t[k], static_cast<int>(pos.size()));
+      if (fresh) pos.push_back(t[k] < nb ? point(base, t[k]) : patch.vertices[t[k] - nb]);
+      l[k] = it->second;
+    }
+    tris.push_back(l);
+  }
+  std::vector<PatchIntersection> out;
+  for (auto [i, j] : find_intersections_across(pos, tris, part_of_face, cancel)) out.push_back({i, j, false});
+  return out;
+}
+
 int count_patch_self_intersections(const Mesh& base, const TextPatch& patch,
                                    const SurfaceQuery* query) {
   return static_cast<int>(find_patch_intersections(base, patch, query).size());

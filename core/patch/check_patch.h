@@ -55,6 +55,13 @@ struct PatchIntersection {
 std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const TextPatch& patch,
                                                         const SurfaceQuery* query = nullptr);
 
+// The pairs of a merged patch whose faces belong to different parts (part_of_face: one per
+// patch face, e.g. the item or the glyph group it came from), each part already checked by
+// find_patch_intersections: where separately built parts meet.
+std::vector<PatchIntersection> find_patch_parts_meeting(const Mesh& base, const TextPatch& patch,
+                                                        const std::vector<int>& part_of_face,
+                                                        const std::atomic<bool>* cancel = nullptr);
+
 // The number of those pairs.
 int count_patch_self_intersections(const Mesh& base, const TextPatch& patch,
                                    const SurfaceQuery* query = nullptr);

@@ -22,6 +22,11 @@ using Point = K::Point_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int,
                                                       CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 
+// The cutoff below which the segment tree scans instead of splitting: CGAL's default of 10
+// suits few boxes; whole meshes (the base check) run about twice as fast at the 2000 that
+// CGAL::Polygon_mesh_processing::self_intersections uses.
+constexpr std::ptrdiff_t kCutoff = 2000;
+
 struct Soup {
   std::vector<Point> points;
   const std::vector<std::array<int, 3>>* triangles;
@@ -171,14 +176,40 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
     const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
     if (pair_intersects(soup, a, b)) out.push_back({a, b});
   };
-  // The cutoff below which the segment tree scans instead of splitting: CGAL's default of 10
-  // suits few boxes; whole meshes (the base check) run about twice as fast at the 2000 that
-  // CGAL::Polygon_mesh_processing::self_intersections uses.
-  constexpr std::ptrdiff_t cutoff = 2000;
-  CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(), report, cutoff);
+  CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(), report, kCutoff);
   if (!context_ptr.empty() && !tested_ptr.empty())
     CGAL::box_intersection_d(tested_ptr.begin(), tested_ptr.end(), context_ptr.begin(),
-                             context_ptr.end(), report, cutoff);
+                             context_ptr.end(), report, kCutoff);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec3>& positions,
+                                                           const std::vector<std::array<int, 3>>& triangles,
+                                                           const std::vector<int>& group,
+                                                           const std::atomic<bool>* cancel) {
+  GEOTEXT_ASSERT(group.size() == triangles.size(), "find_intersections_across: one group per triangle");
+  std::vector<std::pair<int, int>> out;
+  Soup soup{{}, &triangles};
+  soup.points.reserve(positions.size());
+  for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
+  std::vector<Box> boxes;  // their addresses are the boxes' ids: filled once, then pointed to
+  boxes.reserve(triangles.size());
+  for (int i = 0; i < static_cast<int>(triangles.size()); ++i) {
+    const Point &p = soup.at(i, 0), &q = soup.at(i, 1), &r = soup.at(i, 2);
+    if (!CGAL::collinear(p, q, r)) boxes.push_back(Box(p.bbox() + q.bbox() + r.bbox(), i));
+  }
+  std::vector<const Box*> box_ptr;
+  box_ptr.reserve(boxes.size());
+  for (const Box& b : boxes) box_ptr.push_back(&b);
+  size_t candidates = 0;
+  auto report = [&](const Box* x, const Box* y) {
+    if ((++candidates & 0xfff) == 0) throw_if_cancelled(cancel);
+    const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
+    if (group[a] != group[b] && pair_intersects(soup, a, b)) out.push_back({a, b});
+  };
+  CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(), report, kCutoff);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

@@ -29,4 +29,12 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
                                                     int first_tested = 0,
                                                     const std::atomic<bool>* cancel = nullptr);
 
+// Pairs (i, j), i < j, of intersecting triangles of different groups (group[i] != group[j]),
+// sorted: the meeting of separately checked parts, each already tested against itself.
+// Degenerate triangles are skipped (each part's own test reports them).
+std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec3>& positions,
+                                                           const std::vector<std::array<int, 3>>& triangles,
+                                                           const std::vector<int>& group,
+                                                           const std::atomic<bool>* cancel = nullptr);
+
 }  // namespace geotext

@@ -171,14 +171,15 @@ void check_items_apart(const PipelineMesh& pm, PipelineResult& result, const Pip
   if (!report.valid_solid || result.items.size() < 2) return;
   throw_if_cancelled(options.cancel);
   const auto t0 = Clock::now();
-  std::vector<size_t> item_of_face;  // merged patch face -> item (merge_patches keeps the order)
+  std::vector<int> item_of_face;  // merged patch face -> item (merge_patches keeps the order)
   for (size_t i = 0; i < result.items.size(); ++i)
-    item_of_face.insert(item_of_face.end(), result.items[i].patch.faces.size(), i);
+    item_of_face.insert(item_of_face.end(), result.items[i].patch.faces.size(), static_cast<int>(i));
   std::set<std::pair<size_t, size_t>> meeting;
-  for (const PatchIntersection& x : find_patch_intersections(pm.mesh, result.patch, &pm.query)) {
-    if (x.other_is_base || x.other == x.patch_face) continue;  // each item's own check saw those
+  // Each item's own check saw its faces against each other and the base: only pairs across
+  // items are new.
+  for (const PatchIntersection& x :
+       find_patch_parts_meeting(pm.mesh, result.patch, item_of_face, options.cancel)) {
     const size_t a = item_of_face[x.patch_face], b = item_of_face[x.other];
-    if (a == b) continue;
     meeting.insert({std::min(a, b), std::max(a, b)});
     result.patch.face_intersects.resize(result.patch.faces.size(), 0);
     result.patch.face_intersects[x.patch_face] = result.patch.face_intersects[x.other] = 1;
@@ -303,6 +304,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   c.boundary_vertices = b.v_pair;
   c.replaced_faces = static_cast<int>(out.patch.replaced_faces.size());
   c.patch_faces = static_cast<int>(out.patch.faces.size());
+  c.glyph_groups = b.glyph_groups;
   times.total_ms = ms_since(t_item);
   report.times = times;
   return out;

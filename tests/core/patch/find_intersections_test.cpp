@@ -117,6 +117,19 @@ TEST(FindIntersections, ContextPairsAreNotTested) {
   EXPECT_EQ(find_intersections(pos, tris, 1), (Pairs{{0, 1}}));
 }
 
+// Across groups only: pairs within one group are each group's own check's, and a degenerate
+// triangle is skipped.
+TEST(FindIntersections, AcrossGroupsReportsOnlyPairsOfDifferentGroups) {
+  std::vector<Vec3> pos{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, -1}, {0.2, 0.2, 1}, {1, 1, 0},
+                        {0.6, 0.1, -1}, {0.6, 0.1, 1}, {0.1, 0.6, 0}, {2, 0, 0}};
+  // 0 (in z = 0), 1 (in x = y) and 2 (in x + y = 0.7) pierce one another; 3 is collinear.
+  Tris tris{{0, 1, 2}, {3, 4, 5}, {6, 7, 8}, {0, 1, 9}};
+  EXPECT_EQ(find_intersections(pos, tris), (Pairs{{0, 1}, {0, 2}, {1, 2}, {3, 3}}));
+  EXPECT_EQ(find_intersections_across(pos, tris, {0, 0, 1, 2}), (Pairs{{0, 2}, {1, 2}}));
+  EXPECT_EQ(find_intersections_across(pos, tris, {0, 1, 1, 2}), (Pairs{{0, 1}, {0, 2}}));
+  EXPECT_TRUE(find_intersections_across(pos, tris, {5, 5, 5, 2}).empty());
+}
+
 // The mesh-level entry point sees the same: two separate tetrahedra are clean, and moved
 // into each other they are not (every face pair within one tetrahedron shares an edge).
 TEST(FindIntersections, MeshEntryPointOnTwoTetrahedra) {
