@@ -48,6 +48,8 @@ pkg_check_modules(LIBXML2 REQUIRED IMPORTED_TARGET libxml-2.0)
 find_package(Boost 1.74 REQUIRED)
 find_path(SVGPP_INCLUDE_DIR svgpp/svgpp.hpp REQUIRED)
 find_package(CGAL REQUIRED)
+# Glyph groups built on all cores (core/patch/build_text_groups.cpp).
+find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(third_party)

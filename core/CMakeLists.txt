@@ -29,7 +29,7 @@ geotext_stage(logo     DEPS geotext_font PkgConfig::LIBXML2 Boost::headers)
 target_include_directories(geotext_logo SYSTEM PRIVATE ${SVGPP_INCLUDE_DIR})
 geotext_stage(layout   DEPS geotext_curve geotext_font CGAL::CGAL)
 geotext_stage(cut      DEPS geotext_layout CGAL::CGAL)
-geotext_stage(patch    DEPS geotext_cut)
+geotext_stage(patch    DEPS geotext_cut TBB::tbb)
 geotext_stage(export   DEPS geotext_mesh TinyGLTF::TinyGLTF geotext_lib3mf)
 geotext_stage(project  DEPS geotext_patch geotext_export geotext_logo)
 

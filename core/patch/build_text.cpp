@@ -579,14 +579,10 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
 
 }  // namespace
 
-TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedText& text,
-                     const BuildOptions& opt, BuildReport* report, TextPatch* text_part) {
-  return build_text(mesh, geom, text.all_contours(), opt, report, &text, text_part);
-}
-
-TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
-                     const std::vector<const MappedContour*>& contours, const BuildOptions& opt,
-                     BuildReport* report, const MappedText* text, TextPatch* text_part) {
+TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
+                              const std::vector<const MappedContour*>& contours,
+                              const BuildOptions& opt, BuildReport* report, const MappedText* text,
+                              TextPatch* text_part) {
   BuildReport local_report;
   BuildReport& rep = report ? *report : local_report;
   rep = BuildReport{};

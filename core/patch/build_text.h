@@ -77,6 +77,7 @@ struct BuildReport {
   int v_pair = 0;               // |V_pair|: boundary vertices, each with its offset copy
   int wall_faces = 0;
   int patch_vertices = 0, patch_faces = 0;
+  int glyph_groups = 1;         // groups of glyphs built apart (1: the text was built together)
   int replaced_faces = 0;
   int output_faces = 0;         // base faces - replaced + patch faces (or patch faces, text-only)
   // Geometry.
@@ -121,9 +122,21 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedTex
                      TextPatch* text_part = nullptr);
 
 // The same from contours directly (glyph names in warnings then come from `text`, if given).
+// Groups of glyphs whose outlines share no face (core/patch/glyph_groups.h) are built on
+// all cores, each by build_text_together, and merged in group order, so the output does not
+// depend on the thread count; their meeting is checked exactly. Where the groups turn out
+// not to be apart (one encloses faces another cuts, their solids meet), or any group is not
+// a valid solid, throws, or has inconsistent winding, the text is built together instead,
+// so errors, collisions and the largest valid offset are those of the whole text.
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                      const std::vector<const MappedContour*>& contours,
                      const BuildOptions& opt = {}, BuildReport* report = nullptr,
                      const MappedText* text = nullptr, TextPatch* text_part = nullptr);
+
+// Every contour in one cut, labelled, offset and checked together, on the calling thread.
+TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
+                              const std::vector<const MappedContour*>& contours,
+                              const BuildOptions& opt = {}, BuildReport* report = nullptr,
+                              const MappedText* text = nullptr, TextPatch* text_part = nullptr);
 
 }  // namespace geotext

@@ -37,6 +37,7 @@ ReportCounts& ReportCounts::operator+=(const ReportCounts& o) {
   boundary_vertices += o.boundary_vertices;
   replaced_faces += o.replaced_faces;
   patch_faces += o.patch_faces;
+  glyph_groups += o.glyph_groups;
   output_vertices += o.output_vertices;
   output_faces += o.output_faces;
   return *this;
@@ -144,6 +145,7 @@ json to_json(const ReportCounts& c) {
           {"boundary_vertices", c.boundary_vertices},
           {"replaced_faces", c.replaced_faces},
           {"patch_faces", c.patch_faces},
+          {"glyph_groups", c.glyph_groups},
           {"output_vertices", c.output_vertices},
           {"output_faces", c.output_faces}};
 }

@@ -53,6 +53,8 @@ struct ReportCounts {
   int boundary_vertices = 0;  // |V_pair|: vertices on the outline, each paired with its copy
   int replaced_faces = 0;     // base faces the patch replaces (cut and enclosed)
   int patch_faces = 0;        // faces the patch brings
+  int glyph_groups = 0;       // groups of glyphs built apart, on all cores (1 per item built
+                              // together: docs/ARCHITECTURE.md, "Glyphs on both cores")
   int output_vertices = 0;    // of the output mesh (0 when it was not built)
   int output_faces = 0;
   ReportCounts& operator+=(const ReportCounts& o);

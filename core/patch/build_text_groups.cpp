@@ -1,0 +1,151 @@
+// The glyph groups of a text built on all cores (see build_text.h and docs/ARCHITECTURE.md,
+// "Glyphs on both cores"): glyphs are independent once placed (paper §3.3 builds each
+// glyph's region on its own faces), so groups that share no face are cut, offset and
+// checked in parallel and their patches merged in group order.
+#include "core/patch/build_text.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <exception>
+#include <string>
+
+#include "core/base/errors.h"
+#include "core/patch/check_patch.h"
+#include "core/patch/glyph_groups.h"
+#include "core/patch/merge_patches.h"
+
+namespace geotext {
+namespace {
+
+struct GroupBuild {
+  TextPatch patch, text_part;
+  BuildReport report;
+  std::exception_ptr error;
+};
+
+bool is_cancelled(const std::exception_ptr& error) {
+  try {
+    std::rethrow_exception(error);
+  } catch (const Cancelled&) {
+    return true;
+  } catch (...) {
+    return false;
+  }
+}
+
+// True when no base face is replaced by two groups (a group encloses faces another cuts).
+bool replace_apart(const std::vector<GroupBuild>& builds) {
+  std::vector<int> all;
+  for (const GroupBuild& b : builds) all.insert(all.end(), b.patch.replaced_faces.begin(), b.patch.replaced_faces.end());
+  std::sort(all.begin(), all.end());
+  return std::adjacent_find(all.begin(), all.end()) == all.end();
+}
+
+// The groups' reports as one: counts, areas and times add up, warnings follow group order;
+// the topology and volume are the merged patch's own.
+BuildReport merge_reports(const Mesh& mesh, const std::vector<GroupBuild>& builds, const TextPatch& patch,
+                          const BuildOptions& opt) {
+  BuildReport r;
+  r.glyph_groups = static_cast<int>(builds.size());
+  r.self_intersections = opt.check_self_intersections ? 0 : -1;
+  std::vector<std::string> fields;
+  bool any_text_part = false;
+  for (const GroupBuild& b : builds) {
+    const BuildReport& g = b.report;
+    r.ms_cut += g.ms_cut, r.ms_label += g.ms_label, r.ms_offset += g.ms_offset;
+    r.ms_checks += g.ms_checks, r.ms_self_intersection += g.ms_self_intersection;
+    r.contours += g.contours, r.contour_points += g.contour_points;
+    r.faces_cut += g.faces_cut, r.fast_path_faces += g.fast_path_faces, r.cdt_faces += g.cdt_faces;
+    r.crossing_points += g.crossing_points, r.text_faces += g.text_faces;
+    r.enclosed_base_faces += g.enclosed_base_faces, r.v_pair += g.v_pair, r.wall_faces += g.wall_faces;
+    r.text_area += g.text_area, r.folded_faces += g.folded_faces;
+    r.thickness_checked = r.thickness_checked || g.thickness_checked;
+    if (g.text_part_intersections >= 0) {
+      r.text_part_intersections = std::max(r.text_part_intersections, 0) + g.text_part_intersections;
+      any_text_part = true;
+    }
+    if (std::find(fields.begin(), fields.end(), g.offset_field) == fields.end()) fields.push_back(g.offset_field);
+    for (const std::string& w : g.warnings)
+      if (std::find(r.warnings.begin(), r.warnings.end(), w) == r.warnings.end()) r.warnings.push_back(w);
+  }
+  if (!any_text_part) r.text_part_intersections = -1;
+  if (fields.size() == 1) {
+    r.offset_field = fields.front();
+  } else {  // the groups' fields are mixed as pieces of text would be
+    r.offset_field = "per piece (";
+    for (size_t i = 0; i < fields.size(); ++i) r.offset_field += (i ? ", " : "") + fields[i];
+    r.offset_field += ")";
+  }
+  const PatchTopology topo = check_patch_topology(mesh, patch);
+  r.seamless = topo.seamless;
+  r.manifold = topo.manifold;
+  r.valid_solid = opt.check_self_intersections && topo.seamless && topo.manifold;
+  r.volume_change = patch_volume_change(mesh, patch);
+  r.patch_vertices = static_cast<int>(patch.vertices.size());
+  r.patch_faces = static_cast<int>(patch.faces.size());
+  r.replaced_faces = static_cast<int>(patch.replaced_faces.size());
+  r.output_faces = opt.text_only ? r.patch_faces
+                                 : static_cast<int>(mesh.n_faces()) - r.replaced_faces + r.patch_faces;
+  return r;
+}
+
+}  // namespace
+
+TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedText& text,
+                     const BuildOptions& opt, BuildReport* report, TextPatch* text_part) {
+  return build_text(mesh, geom, text.all_contours(), opt, report, &text, text_part);
+}
+
+TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
+                     const std::vector<const MappedContour*>& contours, const BuildOptions& opt,
+                     BuildReport* report, const MappedText* text, TextPatch* text_part) {
+  auto together = [&] { return build_text_together(mesh, geom, contours, opt, report, text, text_part); };
+  const std::vector<std::vector<int>> groups = group_glyph_contours(geom, contours);
+  if (groups.size() < 2) return together();
+
+  BuildOptions group_opt = opt;
+  group_opt.find_max_valid_offset = false;  // an invalid group sends the text to `together`
+  std::vector<GroupBuild> builds(groups.size());
+  tbb::parallel_for(size_t{0}, groups.size(), [&](size_t i) {
+    GroupBuild& b = builds[i];
+    try {
+      std::vector<const MappedContour*> own;
+      for (int c : groups[i]) own.push_back(contours[c]);
+      b.patch = build_text_together(mesh, geom, own, group_opt, &b.report, text,
+                                    text_part ? &b.text_part : nullptr);
+    } catch (...) {
+      b.error = std::current_exception();
+    }
+  });
+  for (const GroupBuild& b : builds)
+    if (b.error && is_cancelled(b.error)) std::rethrow_exception(b.error);
+  for (const GroupBuild& b : builds) {
+    const bool clean = !b.error && b.report.winding_consistent && b.report.text_part_intersections <= 0 &&
+                       (!opt.check_self_intersections || b.report.valid_solid);
+    if (!clean) return together();
+  }
+  if (!replace_apart(builds)) return together();
+
+  std::vector<const TextPatch*> patches;
+  std::vector<int> group_of_face;
+  for (size_t i = 0; i < builds.size(); ++i) {
+    patches.push_back(&builds[i].patch);
+    group_of_face.insert(group_of_face.end(), builds[i].patch.faces.size(), static_cast<int>(i));
+  }
+  TextPatch patch = merge_patches(patches);
+  if (opt.check_self_intersections && !find_patch_parts_meeting(mesh, patch, group_of_face, opt.cancel).empty())
+    return together();
+  BuildReport merged = merge_reports(mesh, builds, patch, opt);
+  if (opt.check_self_intersections && !merged.valid_solid) return together();
+  if (text_part) {  // left untouched, as build_text_together leaves it, when no group made one
+    std::vector<const TextPatch*> parts;
+    for (const GroupBuild& b : builds)
+      if (!b.text_part.faces.empty()) parts.push_back(&b.text_part);
+    if (!parts.empty()) *text_part = merge_patches(parts);
+  }
+  if (report) *report = std::move(merged);
+  return patch;
+}
+
+}  // namespace geotext
