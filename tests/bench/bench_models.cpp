@@ -106,7 +106,7 @@ std::vector<ModelSpec> benchmark_models(bool quick) {
   if (!quick) {
     const bool arm = have_shared("armadillo_43k.ply");
     if (have_shared("igea_269k.ply")) out.push_back({"igea_269k", ModelRole::Table, table, true});
-    out.push_back({arm ? "armadillo_346k" : "noisy_sphere_328k", ModelRole::Table, table, true});
+    out.push_back({arm ? "armadillo_346k" : "noisy_sphere_328k", ModelRole::Table, table, true, true});
     out.push_back({arm ? "armadillo_1.4m" : "noisy_sphere_1.3m", ModelRole::Table, table, true});
   }
   for (const char* far : {"far_5k", "far_20k", "far_82k", "far_328k", "far_1.3m"}) {

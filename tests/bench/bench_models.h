@@ -21,6 +21,8 @@ struct ModelSpec {
   ModelRole role = ModelRole::Table;
   std::vector<std::string> texts;  // strings timed on it ('B', 'L', 'O', "GeoText")
   bool baseline = true;            // also run the CGAL Boolean baseline
+  bool threads = false;            // also time "GeoText" and a 40-character line, static, on
+                                   // one thread and on all (glyph groups in parallel)
 };
 
 // Every model of a full run, in order: the Table 3-6 models, then the scaling series.

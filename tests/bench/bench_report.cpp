@@ -177,13 +177,13 @@ void add_fits_and_targets(json& results) {
                                       " ms on " + name},
                          {"value_ms", no_copy}, {"met", no_copy <= limit}});
     };
-    time_target(s, "\"GeoText\" static", 60);
+    time_target(s, "\"GeoText\" static", 30);
     time_target(d, "\"GeoText\" dynamic", 80);
     const double tb = b && b->value("ok", false) ? (*b)["median_ms"].value("total", NAN) : NAN;
     const double ratio = tb / ts;
-    targets.push_back({{"what", "Boolean baseline / GeoText static >= 20 on " + name},
+    targets.push_back({{"what", "Boolean baseline / GeoText static >= 80 on " + name},
                        {"value", std::isfinite(ratio) ? json(ratio) : json(nullptr)},
-                       {"met", std::isfinite(ratio) && ratio >= 20}});
+                       {"met", std::isfinite(ratio) && ratio >= 80}});
   }
   for (const char* mapping : {"static", "dynamic"}) {
     const json& per = fits["far"][mapping];
@@ -214,7 +214,8 @@ ReportText make_report(const json& results, const std::string& png_path, const s
        "stretches, so the CPU time of each whole run is given too).\n\n"
     << "Each cell is the median of " << results.value("runs", 0)
     << " timed runs of `run_pipeline` (core/project/pipeline.h) after one warm-up run that also "
-       "checks the output; wall-clock ms, one thread, mesh loading and cache building excluded. "
+       "checks the output; wall-clock ms on all cores (glyph groups are built in parallel; "
+       "the rest runs on one thread), mesh loading and cache building excluded. "
        "Columns are the paper's (Tables 3-6); *self-intersection* and *collision* are the "
        "whole search per run (the paper's \"avg\"), *total* is the whole call, including "
        "curve-point snapping, the placement curve, shaping and the copy of the output mesh, "
@@ -266,6 +267,33 @@ ReportText make_report(const json& results, const std::string& png_path, const s
                           : t["value"].is_null() ? std::string("n/a")
                                                  : fmt(t["value"].get<double>()) + "x";
     p << "| " << w << " | " << v << " | " << check(t.value("met", false)) << " |\n";
+  }
+  for (const json& m : results["models"]) {
+    if (!m.contains("thread_rows")) continue;
+    p << "\n### Glyphs on both cores\n\nStatic mapping on " << m.value("model", "")
+      << ", the same curve: \"GeoText\" at the table's size and a 40-character line fitted to the "
+         "curve, on one thread (`tbb::global_control`) and on all; median wall-clock ms. Glyph "
+         "groups: groups of glyphs whose outlines share no face, built apart "
+         "(core/patch/build_text_groups.cpp).\n\n"
+         "| text | glyphs | glyph groups | threads | text generation | total | total CPU | "
+         "speed-up, text generation | speed-up, total |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+    const json* one = nullptr;
+    for (const json& r : m["thread_rows"]) {
+      if (!r.value("ok", false)) {
+        p << "| " << r.value("text", "") << " | failed: " << r.value("error", "") << " ||||||||\n";
+        continue;
+      }
+      if (r.value("threads", 0) == 1) one = &r;
+      const bool same_text = one && (*one).value("text", "") == r.value("text", "");
+      auto speedup = [&](const char* k) {
+        return same_text && r.value("threads", 0) > 1 ? fmt(stage(*one, k) / stage(r, k)) + "x" : std::string();
+      };
+      p << "| " << r.value("text", "") << " | " << r["counts"].value("glyphs", 0) << " | "
+        << r["counts"].value("glyph_groups", 0) << " | " << r.value("threads", 0) << " | "
+        << fmt(stage(r, "text_generation")) << " | " << fmt(stage(r, "total")) << " | "
+        << fmt(stage(r, "cpu_total")) << " | " << speedup("text_generation") << " | "
+        << speedup("total") << " |\n";
+    }
   }
   p << "\n### Models and placements\n\n| model | faces | made from | curve points (rays) | word / letter em |\n"
        "|---|---:|---|---|---|\n";

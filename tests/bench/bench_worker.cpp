@@ -12,6 +12,10 @@
 #include <vector>
 
 #include <CGAL/boost/graph/helpers.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+
+#include <optional>
 
 #include "core/base/timing.h"
 #include "core/curve/placement_curve.h"
@@ -133,6 +137,30 @@ json time_geotext(const PipelineMesh& pm, FontCache& fonts, const ProjectItem& i
   return row;
 }
 
+// The 40-character line of the thread rows, fitted to the same curve as "GeoText".
+constexpr const char* kLongLine = "Geodesic text follows the surface, 40 ch";
+
+// "GeoText" and the 40-character line, static, on one thread and then on all: the glyph
+// groups' speed-up (core/patch/build_text_groups.cpp). Same runs and medians as the table rows.
+json time_threads(const PipelineMesh& pm, FontCache& fonts, const Placement& place, int runs) {
+  json rows = json::array();
+  for (const std::string& text : {std::string("GeoText"), std::string(kLongLine)}) {
+    ProjectItem item = make_item(place, text, Mapping::Static);
+    if (text != "GeoText") {
+      item.fit = true;  // the size that spans the curve: about 7/40 of the word's
+      item.offset = place.depth_em * place.word_size * 7.0 / static_cast<double>(text.size());
+    }
+    for (int threads : {1, tbb::info::default_concurrency()}) {
+      std::optional<tbb::global_control> limit;
+      if (threads == 1) limit.emplace(tbb::global_control::max_allowed_parallelism, 1);
+      json row = time_geotext(pm, fonts, item, runs, nullptr);
+      row["threads"] = threads;
+      rows.push_back(std::move(row));
+    }
+  }
+  return rows;
+}
+
 json time_baseline(const BaselineMesh& model, bool closed, const GlyphRun& run,
                    const BooleanBaselineOptions& opt, int runs) {
   json rec = {{"size", opt.size}, {"depth", opt.depth}};
@@ -228,6 +256,7 @@ json run_model_benchmark(const ModelSpec& spec, const WorkerOptions& opt) {
     }
   }
   rec["rows"] = rows;
+  if (spec.threads) rec["thread_rows"] = time_threads(*pm, fonts, place, opt.runs);
 
   json baselines = json::array();
   if (spec.baseline) {
