@@ -39,31 +39,49 @@ std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh,
 }
 
 PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
+  // Sorted arrays rather than hash maps: a patch has a few thousand faces, and this runs once
+  // per glyph group and once on the merged patch, so its allocations used to dominate it.
   PatchTopology out;
   const int nb = patch.base_vertex_count;
-  std::unordered_set<int> replaced(patch.replaced_faces.begin(), patch.replaced_faces.end());
-  std::unordered_map<uint64_t, int> directed;
-  std::unordered_map<int, std::vector<std::array<int, 3>>> faces_at;
+  std::vector<int> replaced = patch.replaced_faces;
+  if (!std::is_sorted(replaced.begin(), replaced.end())) std::sort(replaced.begin(), replaced.end());
+  auto is_replaced = [&](int f) { return std::binary_search(replaced.begin(), replaced.end(), f); };
+  std::vector<uint64_t> directed;  // every directed edge of the patch faces, sorted
+  directed.reserve(3 * patch.faces.size());
+  struct Wedge {
+    int v, a, b;  // the corner at v of a face (v, a, b), counter-clockwise
+  };
+  std::vector<Wedge> wedges;
+  wedges.reserve(3 * patch.faces.size());
   for (const auto& t : patch.faces)
     for (int k = 0; k < 3; ++k) {
-      ++directed[directed_edge_key(t[k], t[(k + 1) % 3])];
-      faces_at[t[k]].push_back({t[k], t[(k + 1) % 3], t[(k + 2) % 3]});
+      directed.push_back(directed_edge_key(t[k], t[(k + 1) % 3]));
+      wedges.push_back({t[k], t[(k + 1) % 3], t[(k + 2) % 3]});
     }
+  std::sort(directed.begin(), directed.end());
+  auto count_of = [&](uint64_t key) {
+    auto [lo, hi] = std::equal_range(directed.begin(), directed.end(), key);
+    return static_cast<int>(hi - lo);
+  };
   auto kept_face_with = [&](int a, int b) {  // a kept base face holding directed edge a -> b
     if (patch.text_only || a >= nb || b >= nb) return false;
     auto h = base.find_halfedge(VertexHandle(a), VertexHandle(b));
-    return h.is_valid() && base.face_handle(h).is_valid() && !replaced.count(base.face_handle(h).idx());
+    return h.is_valid() && base.face_handle(h).is_valid() && !is_replaced(base.face_handle(h).idx());
   };
   auto base_boundary = [&](int a, int b) {  // base edge a -> b exists with no face on it
     if (patch.text_only || a >= nb || b >= nb) return false;
     auto h = base.find_halfedge(VertexHandle(a), VertexHandle(b));
     return h.is_valid() && !base.face_handle(h).is_valid();
   };
-  for (const auto& [k, c] : directed) {
+  for (size_t i = 0; i < directed.size();) {
+    size_t j = i;
+    while (j < directed.size() && directed[j] == directed[i]) ++j;
+    const uint64_t k = directed[i];
+    const int c = static_cast<int>(j - i);
+    i = j;
     int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
     if (c > 1 || kept_face_with(a, b)) ++out.duplicate_edges;
-    auto it = directed.find(directed_edge_key(b, a));
-    int opposite = (it == directed.end() ? 0 : it->second) + (kept_face_with(b, a) ? 1 : 0);
+    const int opposite = count_of(directed_edge_key(b, a)) + (kept_face_with(b, a) ? 1 : 0);
     if (opposite == 0 && !base_boundary(b, a)) ++out.open_edges;
   }
   // The border of the replaced region must be taken over by the patch, edge for edge.
@@ -71,35 +89,50 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
     for (int f : patch.replaced_faces)
       for (auto h : base.fh_range(FaceHandle(f))) {
         auto g = base.face_handle(base.opposite_halfedge_handle(h));
-        if (!g.is_valid() || replaced.count(g.idx())) continue;
+        if (!g.is_valid() || is_replaced(g.idx())) continue;
         int a = base.from_vertex_handle(h).idx(), b = base.to_vertex_handle(h).idx();
-        if (!directed.count(directed_edge_key(a, b))) ++out.open_edges;
+        if (count_of(directed_edge_key(a, b)) == 0) ++out.open_edges;
       }
   }
-  // Vertex fans: the link of each patch vertex must be one chain or one cycle.
-  for (const auto& [v, list] : faces_at) {
-    std::vector<std::array<int, 3>> around = list;
+  // Vertex fans: the link of each patch vertex must be one chain or one cycle. A wedge
+  // (v, a, b) is the link's edge a -> b: every a and every b at most once, and the walk along
+  // them from the chain's start (an a that is no b; any a on a cycle) visits every wedge.
+  std::stable_sort(wedges.begin(), wedges.end(), [](const Wedge& x, const Wedge& y) { return x.v < y.v; });
+  std::vector<Wedge> around;
+  std::vector<int> ends;
+  for (size_t i = 0; i < wedges.size();) {
+    const int v = wedges[i].v;
+    around.clear();
+    for (; i < wedges.size() && wedges[i].v == v; ++i) around.push_back(wedges[i]);
     if (!patch.text_only && v < nb)
       for (auto f : base.vf_range(VertexHandle(v))) {
-        if (replaced.count(f.idx())) continue;
+        if (is_replaced(f.idx())) continue;
         auto c = face_corners(base, f);
         int k = c[0] == v ? 0 : c[1] == v ? 1 : 2;
         around.push_back({v, c[(k + 1) % 3], c[(k + 2) % 3]});
       }
-    std::unordered_map<int, int> next, in_count;
-    bool ok = true;
-    for (const auto& t : around) {
-      if (!next.emplace(t[1], t[2]).second) ok = false;
-      if (++in_count[t[2]] > 1) ok = false;
-    }
+    const int first_a = around[0].a;
+    std::sort(around.begin(), around.end(), [](const Wedge& x, const Wedge& y) { return x.a < y.a; });
+    ends.clear();
+    for (const Wedge& w : around) ends.push_back(w.b);
+    std::sort(ends.begin(), ends.end());
+    bool ok = std::adjacent_find(around.begin(), around.end(), [](const Wedge& x, const Wedge& y) {
+                return x.a == y.a;
+              }) == around.end() &&
+              std::adjacent_find(ends.begin(), ends.end()) == ends.end();
     if (ok) {
-      int start = around[0][1];
-      for (const auto& [a, b] : next)
-        if (!in_count.count(a)) start = a;
+      auto next = [&](int x) -> const Wedge* {
+        auto it = std::lower_bound(around.begin(), around.end(), x,
+                                   [](const Wedge& w, int key) { return w.a < key; });
+        return it != around.end() && it->a == x ? &*it : nullptr;
+      };
+      int start = first_a;
+      for (const Wedge& w : around)
+        if (!std::binary_search(ends.begin(), ends.end(), w.a)) start = w.a;
       size_t steps = 0;
-      for (int x = start; next.count(x) && steps <= around.size(); x = next[x]) {
+      for (const Wedge* w = next(start); w && steps <= around.size(); w = next(w->b)) {
         ++steps;
-        if (next[x] == start) break;
+        if (w->b == start) break;
       }
       ok = steps == around.size();
     }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/base/errors.h"
 
@@ -194,12 +195,25 @@ std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec
   Soup soup{{}, &triangles};
   soup.points.reserve(positions.size());
   for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
+  // Only a triangle whose box meets another group's box can meet that group: parts side by
+  // side (glyph groups along a line) leave most of their faces out of the search.
+  std::map<int, CGAL::Bbox_3> group_box;
+  std::vector<CGAL::Bbox_3> box_of(triangles.size());
+  for (int i = 0; i < static_cast<int>(triangles.size()); ++i) {
+    box_of[i] = soup.at(i, 0).bbox() + soup.at(i, 1).bbox() + soup.at(i, 2).bbox();
+    auto [it, fresh] = group_box.emplace(group[i], box_of[i]);
+    if (!fresh) it->second += box_of[i];
+  }
+  auto near_another_group = [&](int i) {
+    for (const auto& [g, box] : group_box)
+      if (g != group[i] && CGAL::do_overlap(box, box_of[i])) return true;
+    return false;
+  };
   std::vector<Box> boxes;  // their addresses are the boxes' ids: filled once, then pointed to
   boxes.reserve(triangles.size());
-  for (int i = 0; i < static_cast<int>(triangles.size()); ++i) {
-    const Point &p = soup.at(i, 0), &q = soup.at(i, 1), &r = soup.at(i, 2);
-    if (!CGAL::collinear(p, q, r)) boxes.push_back(Box(p.bbox() + q.bbox() + r.bbox(), i));
-  }
+  for (int i = 0; i < static_cast<int>(triangles.size()); ++i)
+    if (near_another_group(i) && !CGAL::collinear(soup.at(i, 0), soup.at(i, 1), soup.at(i, 2)))
+      boxes.push_back(Box(box_of[i], i));
   std::vector<const Box*> box_ptr;
   box_ptr.reserve(boxes.size());
   for (const Box& b : boxes) box_ptr.push_back(&b);

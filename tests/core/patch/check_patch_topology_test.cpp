@@ -1,0 +1,80 @@
+// The patch topology check on hand-made patches of a closed box, each with a known answer:
+// a face replaced by itself or by a fan around a new vertex is seamless and manifold; a face
+// left out opens its three sides; a face added twice doubles its edges and its corners' fans;
+// a triangle hanging from one corner opens its sides and gives that corner a second fan.
+#include "core/patch/check_patch.h"
+
+#include <gtest/gtest.h>
+
+#include "core/mesh/make_shapes.h"
+
+namespace geotext {
+namespace {
+
+struct Box {
+  Mesh mesh = make_box({{2, 2, 2}, 2});
+  int nb = static_cast<int>(mesh.n_vertices());
+  int face = 5;
+  std::array<int, 3> corners = face_corners(mesh, OpenMesh::FaceHandle(face));
+  TextPatch patch() const {
+    TextPatch p;
+    p.base_vertex_count = nb;
+    return p;
+  }
+  Vec3 at(int v) const { return point(mesh, v); }
+};
+
+TEST(CheckPatchTopology, AFaceReplacedByItselfOrByAFanIsSeamlessAndManifold) {
+  Box b;
+  TextPatch same = b.patch();
+  same.replaced_faces = {b.face};
+  same.faces = {b.corners};
+  PatchTopology t = check_patch_topology(b.mesh, same);
+  EXPECT_TRUE(t.seamless && t.manifold);
+  EXPECT_EQ(t.open_edges + t.duplicate_edges + t.non_manifold_vertices, 0);
+
+  TextPatch fan = b.patch();
+  fan.replaced_faces = {b.face};
+  const auto& c = b.corners;
+  fan.vertices = {(b.at(c[0]) + b.at(c[1]) + b.at(c[2])) / 3.0};
+  const int m = b.nb;
+  fan.faces = {{c[0], c[1], m}, {c[1], c[2], m}, {c[2], c[0], m}};
+  t = check_patch_topology(b.mesh, fan);
+  EXPECT_TRUE(t.seamless && t.manifold);
+}
+
+TEST(CheckPatchTopology, AMissingFaceOpensItsSides) {
+  Box b;
+  TextPatch hole = b.patch();
+  hole.replaced_faces = {b.face};
+  PatchTopology t = check_patch_topology(b.mesh, hole);
+  EXPECT_EQ(t.open_edges, 3);
+  EXPECT_EQ(t.duplicate_edges, 0);
+  EXPECT_FALSE(t.seamless);
+}
+
+TEST(CheckPatchTopology, AFaceAddedTwiceDoublesItsEdgesAndFans) {
+  Box b;
+  TextPatch twice = b.patch();
+  twice.faces = {b.corners};  // the base face stays, so each of its edges is used twice
+  PatchTopology t = check_patch_topology(b.mesh, twice);
+  EXPECT_EQ(t.duplicate_edges, 3);
+  EXPECT_EQ(t.open_edges, 0);
+  EXPECT_EQ(t.non_manifold_vertices, 3);
+  EXPECT_FALSE(t.seamless || t.manifold);
+}
+
+TEST(CheckPatchTopology, ATriangleHangingFromACornerIsOpenAndNonManifold) {
+  Box b;
+  TextPatch hang = b.patch();
+  const int v = b.corners[0];
+  hang.vertices = {b.at(v) + Vec3(0.3, 0.1, 0.5), b.at(v) + Vec3(0.1, 0.3, 0.5)};
+  hang.faces = {{v, b.nb, b.nb + 1}};
+  PatchTopology t = check_patch_topology(b.mesh, hang);
+  EXPECT_EQ(t.open_edges, 3);
+  EXPECT_EQ(t.duplicate_edges, 0);
+  EXPECT_EQ(t.non_manifold_vertices, 1);  // v: its base fan and the hanging triangle
+}
+
+}  // namespace
+}  // namespace geotext
