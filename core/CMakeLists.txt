@@ -21,7 +21,7 @@ endfunction()
 
 geotext_stage(base     DEPS glm::glm nlohmann_json::nlohmann_json)
 geotext_stage(mesh     DEPS geotext_base geotext_openmesh TinyGLTF::TinyGLTF)
-geotext_stage(geodesic DEPS geotext_mesh embree Threads::Threads)
+geotext_stage(geodesic DEPS geotext_mesh embree Threads::Threads TBB::tbb)
 geotext_stage(curve    DEPS geotext_geodesic)
 geotext_stage(font     DEPS geotext_base Freetype::Freetype PkgConfig::HARFBUZZ PkgConfig::FONTCONFIG
                         PkgConfig::FRIBIDI)
@@ -29,7 +29,7 @@ geotext_stage(logo     DEPS geotext_font PkgConfig::LIBXML2 Boost::headers)
 target_include_directories(geotext_logo SYSTEM PRIVATE ${SVGPP_INCLUDE_DIR})
 geotext_stage(layout   DEPS geotext_curve geotext_font CGAL::CGAL)
 geotext_stage(cut      DEPS geotext_layout CGAL::CGAL)
-geotext_stage(patch    DEPS geotext_cut TBB::tbb)
+geotext_stage(patch    DEPS geotext_cut)
 geotext_stage(export   DEPS geotext_mesh TinyGLTF::TinyGLTF geotext_lib3mf)
 geotext_stage(project  DEPS geotext_patch geotext_export geotext_logo)
 

@@ -1,6 +1,8 @@
 // Geodesic Catmull-Rom / Hermite placement curve; see placement_curve.h.
 #include "core/curve/placement_curve.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -152,13 +154,24 @@ PlacementCurve make_placement_curve(const MeshGeometry& geom, const std::vector<
   // Log maps to both neighbours, flattened at cone vertices.
   std::vector<Vec2> fwd(m, Vec2(0)), bwd(m, Vec2(0));
   std::vector<double> dist(spans, 0.0);
+  // The spans' searches are independent: on all cores, each span's results in its own slots,
+  // then read in order, so the first span that fails is the one reported.
+  auto coincident = [&](int i) {
+    return glm::length(position(geom, P[i]) - position(geom, P[(i + 1) % m])) <= coincide;
+  };
+  std::vector<LogMap> ahead(spans), back(spans);
+  tbb::parallel_for(0, spans, [&](int i) {
+    if (coincident(i)) return;
+    const int j = (i + 1) % m;
+    ahead[i] = log_map(geom, P[i], P[j], options.path);
+    back[i] = log_map(geom, P[j], P[i], options.path);
+  });
   for (int i = 0; i < spans; ++i) {
     const int j = (i + 1) % m;
-    if (glm::length(position(geom, P[i]) - position(geom, P[j])) <= coincide)
+    if (coincident(i))
       throw InputError("curve points " + std::to_string(i) + " and " + std::to_string(j) +
                        " coincide; remove one of them");
-    const LogMap a = log_map(geom, P[i], P[j], options.path);
-    const LogMap b = log_map(geom, P[j], P[i], options.path);
+    const LogMap &a = ahead[i], &b = back[i];
     if (!a.ok || !b.ok)
       throw InputError("no path on the surface from curve point " + std::to_string(i) + " to point " +
                        std::to_string(j) + " (different components, or too far apart)");
@@ -188,13 +201,23 @@ PlacementCurve make_placement_curve(const MeshGeometry& geom, const std::vector<
   bo.sampling = BezierSampling::Uniform;
   bo.samples = options.samples_per_span;
   bo.path = options.path;
-  for (int i = 0; i < spans; ++i) {
+  struct Span {
+    BezierResult bezier;
+    std::vector<std::string> warnings;
+    std::string error;  // an InputError's message
+  };
+  std::vector<Span> made(spans);
+  tbb::parallel_for(0, spans, [&](int i) {
     const int j = (i + 1) % m;
-    BezierResult span;
+    Span& out = made[i];
+    BezierResult& span = out.bezier;
     if (!c.closed && m == 2) {
       // Two points: the geodesic segment itself.
       PathResult r = shortest_path(geom, P[0], P[1], options.path);
-      if (!r.ok) throw InputError("no path on the surface between curve points 0 and 1: " + r.failure);
+      if (!r.ok) {
+        out.error = "no path on the surface between curve points 0 and 1: " + r.failure;
+        return;
+      }
       span.path = std::move(r.path);
       span.sample_indices = {0, static_cast<int>(span.path.points.size()) - 1};
     } else {
@@ -204,7 +227,7 @@ PlacementCurve make_placement_curve(const MeshGeometry& geom, const std::vector<
       const SurfacePoint b2 = exp_map(geom, P[j], unflatten(cj, -tangent[j] * (delta[i] / 3)), w2);
       auto say = [&](const std::string& w, int at) {
         if (w.empty()) return;
-        c.warnings.push_back("the curve's tangent at point " + std::to_string(at) + " (span " +
+        out.warnings.push_back("the curve's tangent at point " + std::to_string(at) + " (span " +
                              std::to_string(i) + " to " + std::to_string(j) + ") " + w +
                              " of its length, so the curve leaves that point less steeply than a "
                              "smooth spline would; move the point away from the edge of the mesh");
@@ -214,9 +237,14 @@ PlacementCurve make_placement_curve(const MeshGeometry& geom, const std::vector<
       const SurfacePoint ctrl[4] = {P[i], b1, b2, P[j]};
       span = geodesic_bezier(geom, ctrl, bo);
       if (!span.ok)
-        throw InputError("no surface path for the curve span from point " + std::to_string(i) +
-                         " to point " + std::to_string(j));
+        out.error = "no surface path for the curve span from point " + std::to_string(i) +
+                    " to point " + std::to_string(j);
     }
+  });
+  for (int i = 0; i < spans; ++i) {
+    if (!made[i].error.empty()) throw InputError(made[i].error);
+    c.warnings.insert(c.warnings.end(), made[i].warnings.begin(), made[i].warnings.end());
+    const BezierResult& span = made[i].bezier;
     const int offset = static_cast<int>(c.path.points.size()) - (i > 0 ? 1 : 0);
     c.knots.push_back(offset);
     for (size_t k = (i > 0 ? 1 : 0); k < span.path.points.size(); ++k) c.path.points.push_back(span.path.points[k]);

@@ -1,5 +1,8 @@
 #include "core/geodesic/geodesic_bezier.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <string>
@@ -107,22 +110,32 @@ BezierResult geodesic_bezier(const MeshGeometry& geom, std::span<const SurfacePo
       first_row.push_back(shortest_path(geom, control[i], control[i + 1], opt.path));
       if (!first_row.back().ok) failure = first_row.back().failure;
     }
+    // The samples are independent of each other: they are found on all cores (in chunks of
+    // four, so an outline segment's few samples stay one task), then taken in order up to the
+    // first that failed, as one loop over t would.
+    std::vector<GlerpResult> at(opt.samples + 1);
+    if (failure.empty())
+      tbb::parallel_for(tbb::blocked_range<int>(1, opt.samples, 4), [&](const tbb::blocked_range<int>& ks) {
+        for (int k = ks.begin(); k != ks.end(); ++k) {
+          const double t = static_cast<double>(k) / opt.samples;
+          std::vector<SurfacePoint> pts;
+          for (size_t i = 0; i < first_row.size(); ++i)
+            pts.push_back(first_row[i].path.points.size() > 1 ? point_along(geom, first_row[i].path, t)
+                                                               : control[i]);
+          at[k] = eval_geodesic_bezier(geom, pts, t, opt.path);
+        }
+      });
     for (int k = 1; k <= opt.samples && failure.empty(); ++k) {
       const double t = static_cast<double>(k) / opt.samples;
       if (k == opt.samples) {  // t = 1: the last control point, as eval_geodesic_bezier gives
         samples.push_back({t, control.back()});
         break;
       }
-      std::vector<SurfacePoint> pts;
-      for (size_t i = 0; i < first_row.size(); ++i)
-        pts.push_back(first_row[i].path.points.size() > 1 ? point_along(geom, first_row[i].path, t)
-                                                           : control[i]);
-      GlerpResult g = eval_geodesic_bezier(geom, pts, t, opt.path);
-      if (g.path_failed) {
-        failure = std::move(g.failure);
+      if (at[k].path_failed) {
+        failure = std::move(at[k].failure);
         break;
       }
-      samples.push_back({t, g.point});
+      samples.push_back({t, at[k].point});
     }
   } else {
     std::vector<SurfacePoint> c(control.begin(), control.end());

@@ -4,6 +4,8 @@
 // then forward again to clear every earlier glyph's box (§4.2).
 #include "core/layout/layout_text.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -73,26 +75,36 @@ void build_outlines(const MeshGeometry& geom, const GlyphState& g, const LayoutO
   bo.sampling = BezierSampling::Uniform;
   bo.samples = opt.samples;
   bo.path = opt.path;
+  // Every segment's path is independent of the others: all are found on all cores, then
+  // joined in order.
+  std::vector<std::pair<size_t, size_t>> segments;  // (contour, segment)
+  for (size_t c = 0; c < g.sk.contours.size(); ++c)
+    for (size_t i = 0; i < g.sk.contours[c].size(); ++i) segments.push_back({c, i});
+  std::vector<std::vector<SurfacePoint>> pieces(segments.size());
+  std::vector<uint8_t> failed(segments.size(), 0);
+  tbb::parallel_for(size_t{0}, segments.size(), [&](size_t s) {
+    const auto& seg = g.sk.contours[segments[s].first][segments[s].second];
+    std::array<SurfacePoint, 4> ctrl;
+    for (int k = 0; k < seg.count; ++k) ctrl[k] = g.map.points[seg.idx[k]];
+    if (seg.kind == SegmentKind::Line) {
+      PathResult r = shortest_path(geom, ctrl[0], ctrl[1], opt.path);
+      failed[s] = !r.ok;
+      pieces[s] = std::move(r.path.points);
+    } else {
+      BezierResult r = geodesic_bezier(geom, std::span<const SurfacePoint>(ctrl.data(), seg.count), bo);
+      failed[s] = !r.ok;
+      pieces[s] = std::move(r.path.points);
+    }
+  });
+  size_t s = 0;
   for (size_t c = 0; c < g.sk.contours.size(); ++c) {
     MappedContour mc;
     mc.glyph = glyph_index;
     mc.winding = g.sk.winding[c];
     auto& pts = mc.path.points;
-    for (const auto& seg : g.sk.contours[c]) {
-      std::array<SurfacePoint, 4> ctrl;
-      for (int k = 0; k < seg.count; ++k) ctrl[k] = g.map.points[seg.idx[k]];
-      std::vector<SurfacePoint> piece;
-      bool ok = true;
-      if (seg.kind == SegmentKind::Line) {
-        PathResult r = shortest_path(geom, ctrl[0], ctrl[1], opt.path);
-        ok = r.ok;
-        piece = std::move(r.path.points);
-      } else {
-        BezierResult r = geodesic_bezier(geom, std::span<const SurfacePoint>(ctrl.data(), seg.count), bo);
-        ok = r.ok;
-        piece = std::move(r.path.points);
-      }
-      if (!ok) out.outline_failed = true;
+    for (size_t i = 0; i < g.sk.contours[c].size(); ++i, ++s) {
+      const std::vector<SurfacePoint>& piece = pieces[s];
+      if (failed[s]) out.outline_failed = true;
       for (size_t k = pts.empty() ? 0 : 1; k < piece.size(); ++k) pts.push_back(piece[k]);
     }
     if (pts.size() > 1) pts.pop_back();  // the contour's end is its start

@@ -3,6 +3,7 @@
 #include "core/curve/placement_curve.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <numbers>
@@ -211,6 +212,29 @@ TEST(PlacementCurve, SphereSplineConvergesToTheExactSphericalSpline) {
 
 // A Bézier control point whose exponential map would leave the mesh stops at the boundary:
 // the curve still joins its points, and says so instead of bending quietly.
+// The spans and their samples are found on all cores, each in its own slot: the curve is
+// the same, point for point, on one thread.
+TEST(PlacementCurve, TheSameCurveOnOneThreadAsOnAll) {
+  const Mesh mesh = make_icosphere({.radius = 5, .subdivisions = 4});
+  const MeshGeometry g = make_mesh_geometry(mesh);
+  const auto pts = surface_points(g, {{5, 0, 0}, {3.5, 3.5, 0.5}, {0, 5, 1}, {-3, 3.5, 2.2}});
+  CurveOptions opt;
+  const PlacementCurve all = make_placement_curve(g, pts, opt);
+  PlacementCurve one;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = make_placement_curve(g, pts, opt);
+  }
+  ASSERT_EQ(all.path.points.size(), one.path.points.size());
+  for (size_t i = 0; i < all.path.points.size(); ++i) {
+    EXPECT_EQ(all.path.points[i].face, one.path.points[i].face) << i;
+    EXPECT_EQ(all.path.points[i].bary, one.path.points[i].bary) << i;
+  }
+  EXPECT_EQ(all.knots, one.knots);
+  EXPECT_EQ(all.leaves, one.leaves);
+  EXPECT_EQ(all.arc, one.arc);
+}
+
 TEST(PlacementCurve, ControlPointPastTheBoundaryIsReported) {
   const Mesh mesh = make_plane({.size_x = 4, .size_y = 3, .res_x = 24, .res_y = 18});
   const MeshGeometry g = make_mesh_geometry(mesh);
