@@ -277,16 +277,17 @@ ReportText make_report(const json& results, const std::string& png_path, const s
          "(core/patch/build_text_groups.cpp).\n\n"
          "| text | glyphs | glyph groups | threads | text generation | total | total CPU | "
          "speed-up, text generation | speed-up, total |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n";
-    const json* one = nullptr;
     for (const json& r : m["thread_rows"]) {
       if (!r.value("ok", false)) {
         p << "| " << r.value("text", "") << " | failed: " << r.value("error", "") << " ||||||||\n";
         continue;
       }
-      if (r.value("threads", 0) == 1) one = &r;
-      const bool same_text = one && (*one).value("text", "") == r.value("text", "");
+      const json* one = nullptr;  // the same text on one thread
+      for (const json& o : m["thread_rows"])
+        if (o.value("threads", 0) == 1 && o.value("text", "") == r.value("text", "") && o.value("ok", false))
+          one = &o;
       auto speedup = [&](const char* k) {
-        return same_text && r.value("threads", 0) > 1 ? fmt(stage(*one, k) / stage(r, k)) + "x" : std::string();
+        return one && r.value("threads", 0) > 1 ? fmt(stage(*one, k) / stage(r, k)) + "x" : std::string();
       };
       p << "| " << r.value("text", "") << " | " << r["counts"].value("glyphs", 0) << " | "
         << r["counts"].value("glyph_groups", 0) << " | " << r.value("threads", 0) << " | "

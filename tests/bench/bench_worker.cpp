@@ -140,17 +140,19 @@ json time_geotext(const PipelineMesh& pm, FontCache& fonts, const ProjectItem& i
 // The 40-character line of the thread rows, fitted to the same curve as "GeoText".
 constexpr const char* kLongLine = "Geodesic text follows the surface, 40 ch";
 
-// "GeoText" and the 40-character line, static, on one thread and then on all: the glyph
-// groups' speed-up (core/patch/build_text_groups.cpp). Same runs and medians as the table rows.
+// "GeoText" and the 40-character line, static, on all cores and then on one thread: the
+// glyph groups' speed-up (core/patch/build_text_groups.cpp). Same runs and medians as the
+// table rows. The one-thread rows come last: measured here with oneTBB 2021.8, parallel runs
+// after a tbb::global_control limit was lifted took a third longer than the same runs before.
 json time_threads(const PipelineMesh& pm, FontCache& fonts, const Placement& place, int runs) {
   json rows = json::array();
-  for (const std::string& text : {std::string("GeoText"), std::string(kLongLine)}) {
-    ProjectItem item = make_item(place, text, Mapping::Static);
-    if (text != "GeoText") {
-      item.fit = true;  // the size that spans the curve: about 7/40 of the word's
-      item.offset = place.depth_em * place.word_size * 7.0 / static_cast<double>(text.size());
-    }
-    for (int threads : {1, tbb::info::default_concurrency()}) {
+  for (int threads : {tbb::info::default_concurrency(), 1}) {
+    for (const std::string& text : {std::string("GeoText"), std::string(kLongLine)}) {
+      ProjectItem item = make_item(place, text, Mapping::Static);
+      if (text != "GeoText") {
+        item.fit = true;  // the size that spans the curve: about 7/40 of the word's
+        item.offset = place.depth_em * place.word_size * 7.0 / static_cast<double>(text.size());
+      }
       std::optional<tbb::global_control> limit;
       if (threads == 1) limit.emplace(tbb::global_control::max_allowed_parallelism, 1);
       json row = time_geotext(pm, fonts, item, runs, nullptr);
