@@ -724,12 +724,16 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
       rep.warnings.push_back(rep.invalid_reason);
     }
   }
-  rep.patch_vertices = static_cast<int>(patch.vertices.size());
-  rep.patch_faces = static_cast<int>(patch.faces.size());
-  rep.replaced_faces = static_cast<int>(patch.replaced_faces.size());
-  rep.output_faces = opt.text_only ? rep.patch_faces
-                                   : static_cast<int>(mesh.n_faces()) - rep.replaced_faces + rep.patch_faces;
+  count_patch(mesh, patch, opt.text_only, rep);
   return patch;
+}
+
+void count_patch(const Mesh& mesh, const TextPatch& patch, bool text_only, BuildReport& report) {
+  report.patch_vertices = static_cast<int>(patch.vertices.size());
+  report.patch_faces = static_cast<int>(patch.faces.size());
+  report.replaced_faces = static_cast<int>(patch.replaced_faces.size());
+  report.output_faces = text_only ? report.patch_faces
+                                  : static_cast<int>(mesh.n_faces()) - report.replaced_faces + report.patch_faces;
 }
 
 }  // namespace geotext

@@ -109,6 +109,10 @@ struct BuildReport {
   std::vector<std::string> warnings;  // name the glyph
 };
 
+// The report's counts of `patch`: its vertices, faces and replaced faces, and the output's
+// faces (the patch alone for a text-only solid).
+void count_patch(const Mesh& mesh, const TextPatch& patch, bool text_only, BuildReport& report);
+
 // Builds the text patch of `text` on `mesh` (geom = make_mesh_geometry(mesh)). Throws
 // InputError for a non-finite or absurd offset, a text-only build with offset 0, or outlines
 // that do not lie on the mesh; expected problems (deep offsets, inconsistent winding) are

@@ -82,11 +82,7 @@ BuildReport merge_reports(const Mesh& mesh, const std::vector<GroupBuild>& build
   r.manifold = topo.manifold;
   r.valid_solid = opt.check_self_intersections && topo.seamless && topo.manifold;
   r.volume_change = patch_volume_change(mesh, patch);
-  r.patch_vertices = static_cast<int>(patch.vertices.size());
-  r.patch_faces = static_cast<int>(patch.faces.size());
-  r.replaced_faces = static_cast<int>(patch.replaced_faces.size());
-  r.output_faces = opt.text_only ? r.patch_faces
-                                 : static_cast<int>(mesh.n_faces()) - r.replaced_faces + r.patch_faces;
+  count_patch(mesh, patch, opt.text_only, r);
   return r;
 }
 

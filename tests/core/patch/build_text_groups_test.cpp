@@ -75,6 +75,8 @@ TEST(BuildTextGroups, OnAPlateTheGroupsGiveTheSolidOfTheWholeText) {
     BuildReport grouped, whole;
     TextPatch g = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, &grouped);
     TextPatch w = build_text_together(t.mesh, t.fx.geom, t.fx.all(), opt, &whole);
+    EXPECT_EQ(grouped.glyph_groups, 3);  // built apart, not sent back to the whole text
+    EXPECT_EQ(whole.glyph_groups, 1);
     EXPECT_TRUE(grouped.valid_solid) << grouped.invalid_reason;
     EXPECT_TRUE(whole.valid_solid);
     EXPECT_EQ(grouped.self_intersections, 0);
@@ -99,7 +101,9 @@ TEST(BuildTextGroups, TheSamePatchOnOneThreadAsOnAll) {
   opt.offset = 0.25;
   opt.query = &t.fx.query;
   TextPatch solid_all, part_all, solid_one, part_one;
-  solid_all = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, nullptr, nullptr, &part_all);
+  BuildReport rep;
+  solid_all = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, &rep, nullptr, &part_all);
+  EXPECT_EQ(rep.glyph_groups, 3);
   {
     tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
     solid_one = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, nullptr, nullptr, &part_one);
@@ -128,6 +132,7 @@ TEST(BuildTextGroups, AGlyphInsideAnothersAreaIsBuiltTogether) {
   TextPatch g = build_text(box, fx.geom, fx.all(), opt, &grouped);
   TextPatch w = build_text_together(box, fx.geom, fx.all(), opt, &whole);
   EXPECT_TRUE(same_patch(g, w));
+  EXPECT_EQ(grouped.glyph_groups, 1);
   EXPECT_NEAR(grouped.volume_change, 49 * 0.2, 1e-9);  // the union: the outer square
   EXPECT_TRUE(grouped.valid_solid);
 }
@@ -143,6 +148,7 @@ TEST(BuildTextGroups, AnInvalidGroupReportsAsTheWholeText) {
   TextPatch g = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, &grouped);
   TextPatch w = build_text_together(t.mesh, t.fx.geom, t.fx.all(), opt, &whole);
   EXPECT_FALSE(grouped.valid_solid);
+  EXPECT_EQ(grouped.glyph_groups, 1);
   ASSERT_TRUE(grouped.max_valid_offset.has_value());
   EXPECT_EQ(grouped.max_valid_offset, whole.max_valid_offset);
   EXPECT_EQ(grouped.invalid_reason, whole.invalid_reason);
