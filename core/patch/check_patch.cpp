@@ -16,6 +16,23 @@ namespace {
 using OpenMesh::FaceHandle;
 using OpenMesh::VertexHandle;
 
+// A patch's faces (and base faces beside them) as a soup with its own compact vertex
+// numbering: each patch vertex once, a base one at its base position.
+struct PatchSoup {
+  const Mesh& base;
+  const TextPatch& patch;
+  std::vector<Vec3> positions;
+  std::vector<std::array<int, 3>> triangles;
+  std::unordered_map<int, int> local;  // patch vertex -> soup vertex
+  int index(int v) {
+    auto [it, fresh] = local.emplace(v, static_cast<int>(positions.size()));
+    if (fresh)
+      positions.push_back(v < patch.base_vertex_count ? point(base, v) : patch.vertices[v - patch.base_vertex_count]);
+    return it->second;
+  }
+  void add(const std::array<int, 3>& t) { triangles.push_back({index(t[0]), index(t[1]), index(t[2])}); }
+};
+
 double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c) {
   return glm::dot(a, glm::cross(b, c)) / 6.0;
 }
@@ -97,7 +114,7 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   // Vertex fans: the link of each patch vertex must be one chain or one cycle. A wedge
   // (v, a, b) is the link's edge a -> b: every a and every b at most once, and the walk along
   // them from the chain's start (an a that is no b; any a on a cycle) visits every wedge.
-  std::stable_sort(wedges.begin(), wedges.end(), [](const Wedge& x, const Wedge& y) { return x.v < y.v; });
+  std::sort(wedges.begin(), wedges.end(), [](const Wedge& x, const Wedge& y) { return x.v < y.v; });
   std::vector<Wedge> around;
   std::vector<int> ends;
   for (size_t i = 0; i < wedges.size();) {
@@ -159,14 +176,7 @@ double patch_volume_change(const Mesh& base, const TextPatch& patch) {
 std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const TextPatch& patch,
                                                         const SurfaceQuery* query) {
   const int nb = patch.base_vertex_count;
-  std::vector<Vec3> pos;
-  std::unordered_map<int, int> local;
-  auto index = [&](int v) {
-    auto [it, fresh] = local.emplace(v, static_cast<int>(pos.size()));
-    if (fresh) pos.push_back(v < nb ? point(base, v) : patch.vertices[v - nb]);
-    return it->second;
-  };
-  std::vector<std::array<int, 3>> tris;
+  PatchSoup soup{base, patch, {}, {}, {}};
   std::vector<int> base_face_of;  // per context triangle: its base face
   if (!patch.text_only) {
     // Kept base faces near the patch: those whose box meets the box of a glyph's faces (one
@@ -202,15 +212,14 @@ std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const 
     std::vector<int> sorted(near.begin(), near.end());
     std::sort(sorted.begin(), sorted.end());  // deterministic soup order
     for (int f : sorted) {
-      auto c = face_corners(base, FaceHandle(f));
-      tris.push_back({index(c[0]), index(c[1]), index(c[2])});
+      soup.add(face_corners(base, FaceHandle(f)));
       base_face_of.push_back(f);
     }
   }
-  const int first = static_cast<int>(tris.size());
-  for (const auto& t : patch.faces) tris.push_back({index(t[0]), index(t[1]), index(t[2])});
+  const int first = static_cast<int>(soup.triangles.size());
+  for (const auto& t : patch.faces) soup.add(t);
   std::vector<PatchIntersection> out;
-  for (auto [i, j] : find_intersections(pos, tris, first)) {
+  for (auto [i, j] : find_intersections(soup.positions, soup.triangles, first)) {
     // i <= j and j is always a patch face: i is a base face when it lies in the context.
     if (i < first)
       out.push_back({j - first, base_face_of[i], true});
@@ -224,22 +233,11 @@ std::vector<PatchIntersection> find_patch_parts_meeting(const Mesh& base, const 
                                                         const std::vector<int>& part_of_face,
                                                         const std::atomic<bool>* cancel) {
   GEOTEXT_ASSERT(part_of_face.size() == patch.faces.size(), "find_patch_parts_meeting: one part per face");
-  const int nb = patch.base_vertex_count;
-  std::vector<Vec3> pos;
-  std::unordered_map<int, int> local;
-  std::vector<std::array<int, 3>> tris;
-  tris.reserve(patch.faces.size());
-  for (const auto& t : patch.faces) {
-    std::array<int, 3> l;
-    for (int k = 0; k < 3; ++k) {
-      auto [it, fresh] = local.emplace(t[k], static_cast<int>(pos.size()));
-      if (fresh) pos.push_back(t[k] < nb ? point(base, t[k]) : patch.vertices[t[k] - nb]);
-      l[k] = it->second;
-    }
-    tris.push_back(l);
-  }
+  PatchSoup soup{base, patch, {}, {}, {}};
+  for (const auto& t : patch.faces) soup.add(t);
   std::vector<PatchIntersection> out;
-  for (auto [i, j] : find_intersections_across(pos, tris, part_of_face, cancel)) out.push_back({i, j, false});
+  for (auto [i, j] : find_intersections_across(soup.positions, soup.triangles, part_of_face, cancel))
+    out.push_back({i, j, false});
   return out;
 }
 

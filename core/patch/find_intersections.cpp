@@ -34,6 +34,13 @@ struct Soup {
   const Point& at(int t, int k) const { return points[(*triangles)[t][k]]; }
 };
 
+Soup make_soup(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles) {
+  Soup soup{{}, &triangles};
+  soup.points.reserve(positions.size());
+  for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
+  return soup;
+}
+
 // Wedges at v, from v-a1 to v-a2 and from v-b1 to v-b2, each narrower than a half-turn, in a
 // plane whose 2D orientation of (v, p, q) is `turn(p, q)`: they overlap beyond v exactly when
 // one holds a side of the other (arcs shorter than half a circle overlap exactly when one
@@ -150,9 +157,7 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
                                                     int first_tested,
                                                     const std::atomic<bool>* cancel) {
   std::vector<std::pair<int, int>> out;
-  Soup soup{{}, &triangles};
-  soup.points.reserve(positions.size());
-  for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
+  const Soup soup = make_soup(positions, triangles);
   const int n = static_cast<int>(triangles.size());
   first_tested = std::clamp(first_tested, 0, n);
 
@@ -192,9 +197,7 @@ std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec
                                                            const std::atomic<bool>* cancel) {
   GEOTEXT_ASSERT(group.size() == triangles.size(), "find_intersections_across: one group per triangle");
   std::vector<std::pair<int, int>> out;
-  Soup soup{{}, &triangles};
-  soup.points.reserve(positions.size());
-  for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
+  const Soup soup = make_soup(positions, triangles);
   // Only a triangle whose box meets another group's box can meet that group: parts side by
   // side (glyph groups along a line) leave most of their faces out of the search.
   std::map<int, CGAL::Bbox_3> group_box;
