@@ -24,8 +24,18 @@ if(NOT GEOTEXT_BUILD_EDITOR)
   set(gui_sources "")
 endif()
 
+# Large blocks on huge pages (huge_pages.cpp): the executable's own operator new, also in the
+# benchmark programs so that they time what the executable does. A sanitizer build keeps the
+# sanitizer's operator new, which checks every new against its delete.
+add_library(geotext_huge_pages OBJECT huge_pages.cpp)
+target_include_directories(geotext_huge_pages PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(geotext_huge_pages PRIVATE geotext_warnings)
+
 add_executable(geotext main.cpp ${cli_sources} ${gui_sources} ${app_sources} ${embedded_shaders})
 target_link_libraries(geotext PRIVATE geotext_core geotext_warnings)
+if(NOT GEOTEXT_SANITIZE)
+  target_link_libraries(geotext PRIVATE geotext_huge_pages)
+endif()
 target_include_directories(geotext PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(geotext PRIVATE GEOTEXT_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
 if(GEOTEXT_BUILD_EDITOR)

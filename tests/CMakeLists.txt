@@ -15,6 +15,8 @@ target_compile_definitions(geotext_test_support PUBLIC
 # geotext_test_suite(NAME DIR LIBS...): every *_test.cpp under DIR becomes one executable.
 function(geotext_test_suite name dir)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cpp)
+  # The allocator's test is a program of its own (below): it replaces operator new.
+  list(FILTER sources EXCLUDE REGEX "/huge_pages_test\\.cpp$")
   if(NOT sources)
     return()
   endif()
@@ -37,6 +39,12 @@ geotext_test_suite(geotext_editor_tests editor)
 if(TARGET geotext_editor_tests)
   target_sources(geotext_editor_tests PRIVATE ${editor_logic})
 endif()
+# The executable's operator new (editor/huge_pages.cpp), in a program of its own so that the
+# other suites keep the default one (and, in a sanitizer build, the sanitizer's).
+add_executable(geotext_huge_pages_tests ${CMAKE_CURRENT_SOURCE_DIR}/editor/huge_pages_test.cpp)
+target_link_libraries(geotext_huge_pages_tests PRIVATE geotext_huge_pages GTest::gtest_main
+  geotext_warnings)
+gtest_discover_tests(geotext_huge_pages_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The wall around core: no GL / GLFW / ImGui header in core, and no stage including a later
 # one (tests/core/stage_wall_test.sh reads the order from docs/ARCHITECTURE.md).
 add_test(NAME core.stage_wall
