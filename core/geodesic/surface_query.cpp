@@ -22,6 +22,10 @@ struct SurfaceQuery::Impl {
   std::vector<Vec3> points;                 // vertex positions, double
   std::vector<std::array<int, 3>> corners;  // per primitive, face_corners() order
   std::vector<int> face_of_prim;            // primitive id -> mesh face index
+  // Embree's vertex buffer, shared: x y z per vertex and one float more, so that the last
+  // vertex can be read with one 16-byte load (rtcSetSharedGeometryBuffer's padding rule).
+  // The index buffer is `corners` itself.
+  std::vector<float> vertex_floats;
 
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -196,7 +200,14 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 SurfaceQuery::SurfaceQuery(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.points.resize(mesh.n_vertices());
-  for (auto v : mesh.vertices()) m.points[v.idx()] = to_glm(mesh.point(v));
+  m.vertex_floats.resize(3 * mesh.n_vertices() + 1, 0.0f);
+  for (auto v : mesh.vertices()) {
+    const Vec3 p = to_glm(mesh.point(v));
+    m.points[v.idx()] = p;
+    for (int k = 0; k < 3; ++k) m.vertex_floats[3 * v.idx() + k] = static_cast<float>(p[k]);
+  }
+  m.corners.reserve(mesh.n_faces());
+  m.face_of_prim.reserve(mesh.n_faces());
   for (auto f : mesh.faces()) {
     if (mesh.status(f).deleted()) continue;
     m.corners.push_back(face_corners(mesh, f));
@@ -207,20 +218,21 @@ SurfaceQuery::SurfaceQuery(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   m.device = rtcNewDevice(nullptr);
   if (!m.device) embree_failed(nullptr, "creating the device");
   m.scene = rtcNewScene(m.device);
-  rtcSetSceneFlags(m.scene, RTC_SCENE_FLAG_ROBUST);
+  // Compact: leaves hold triangle indices instead of copies of the corners, so the build
+  // touches less fresh memory (the load is bound by first-touch faults); queries here are
+  // clicks and snaps, a few at a time.
+  rtcSetSceneFlags(m.scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT));
+  // Shared buffers: no second copy of the mesh in Embree's own allocation. Corners are
+  // non-negative ints, read as unsigned.
   RTCGeometry geom = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.points.size()));
-  auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.corners.size()));
-  if (!vb || !ib) {
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                             m.vertex_floats.data(), 0, 3 * sizeof(float), m.points.size());
+  rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, m.corners.data(),
+                             0, sizeof(std::array<int, 3>), m.corners.size());
+  if (rtcGetDeviceError(m.device) != RTC_ERROR_NONE) {
     rtcReleaseGeometry(geom);
-    embree_failed(m.device, "allocating the geometry buffers");
+    embree_failed(m.device, "setting the geometry buffers");
   }
-  for (size_t i = 0; i < m.points.size(); ++i)
-    for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(m.points[i][k]);
-  for (size_t i = 0; i < m.corners.size(); ++i)
-    for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(m.corners[i][k]);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(m.scene, geom);
   rtcReleaseGeometry(geom);
