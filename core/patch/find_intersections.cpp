@@ -9,6 +9,9 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -150,6 +153,73 @@ bool pair_intersects(const Soup& soup, int a, int b) {
   return CGAL::do_intersect(A, B);
 }
 
+using PairList = std::vector<std::pair<int, int>>;
+
+// Appends the intersecting pairs among the candidates CGAL reports to `out`; every 4096
+// candidates it looks at *cancel.
+auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& out,
+                  size_t& candidates) {
+  return [&soup, cancel, &out, &candidates](const Box* x, const Box* y) {
+    if ((++candidates & 0xfff) == 0) throw_if_cancelled(cancel);
+    const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
+    if (pair_intersects(soup, a, b)) out.push_back({a, b});
+  };
+}
+
+// Fewer boxes than this are searched in one piece.
+constexpr size_t kSplitAt = 20000;
+
+double centre_x(const Box* b) { return 0.5 * (b->min_coord(0) + b->max_coord(0)); }
+
+// The intersecting pairs among `boxes` (in any order; reordered here). A large set is cut at
+// the median of the boxes' x centres: the two halves are searched side by side on oneTBB
+// (each cut again, `depth` times in all), and the pairs across the cut among the boxes that
+// reach over it, which are the only ones that can meet the other half. Every pair is found
+// in exactly one of the three searches, so the pairs are those of one search of all the
+// boxes, whatever the thread count.
+void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::atomic<bool>* cancel,
+                int depth, PairList& out) {
+  if (depth == 0 || boxes.size() < kSplitAt) {
+    size_t candidates = 0;
+    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
+                                  collect_into(soup, cancel, out, candidates), kCutoff);
+    return;
+  }
+  const auto mid = boxes.begin() + static_cast<std::ptrdiff_t>(boxes.size() / 2);
+  std::nth_element(boxes.begin(), mid, boxes.end(),
+                   [](const Box* a, const Box* b) { return centre_x(a) < centre_x(b); });
+  std::vector<const Box*> left(boxes.begin(), mid), right(mid, boxes.end());
+  double left_reach = -HUGE_VAL, right_reach = HUGE_VAL;
+  for (const Box* b : left) left_reach = std::max(left_reach, b->max_coord(0));
+  for (const Box* b : right) right_reach = std::min(right_reach, b->min_coord(0));
+  std::vector<const Box*> left_over, right_over;  // boxes that can meet the other half
+  for (const Box* b : left)
+    if (b->max_coord(0) >= right_reach) left_over.push_back(b);
+  for (const Box* b : right)
+    if (b->min_coord(0) <= left_reach) right_over.push_back(b);
+  PairList left_pairs, right_pairs, across;
+  tbb::parallel_invoke([&] { find_pairs(left, soup, cancel, depth - 1, left_pairs); },
+                       [&] { find_pairs(right, soup, cancel, depth - 1, right_pairs); },
+                       [&] {
+                         if (left_over.empty() || right_over.empty()) return;
+                         size_t candidates = 0;
+                         CGAL::box_intersection_d(left_over.begin(), left_over.end(),
+                                                  right_over.begin(), right_over.end(),
+                                                  collect_into(soup, cancel, across, candidates),
+                                                  kCutoff);
+                       });
+  for (const PairList* part : {&left_pairs, &right_pairs, &across})
+    out.insert(out.end(), part->begin(), part->end());
+}
+
+// Cuts enough for every core to have a piece and some to spare: 4 pieces on 2 cores.
+int split_depth() {
+  const int threads = tbb::this_task_arena::max_concurrency();
+  int depth = 0;
+  while (threads > 1 && (1 << depth) < 2 * threads) ++depth;
+  return depth;
+}
+
 }  // namespace
 
 std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& positions,
@@ -176,16 +246,13 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
   for (const Box& b : context) context_ptr.push_back(&b);
   for (const Box& b : tested) tested_ptr.push_back(&b);
 
-  size_t candidates = 0;
-  auto report = [&](const Box* x, const Box* y) {
-    if ((++candidates & 0xfff) == 0) throw_if_cancelled(cancel);
-    const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
-    if (pair_intersects(soup, a, b)) out.push_back({a, b});
-  };
-  CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(), report, kCutoff);
-  if (!context_ptr.empty() && !tested_ptr.empty())
+  find_pairs(tested_ptr, soup, cancel, split_depth(), out);
+  if (!context_ptr.empty() && !tested_ptr.empty()) {
+    size_t candidates = 0;
     CGAL::box_intersection_d(tested_ptr.begin(), tested_ptr.end(), context_ptr.begin(),
-                             context_ptr.end(), report, kCutoff);
+                             context_ptr.end(), collect_into(soup, cancel, out, candidates),
+                             kCutoff);
+  }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

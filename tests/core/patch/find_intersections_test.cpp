@@ -8,6 +8,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -245,6 +247,58 @@ TEST(FindIntersections, WholeMeshSearchFindsWhatASearchOfTheCrossingFinds) {
   for (auto [a, b] : find_intersections(pos, near)) want.push_back({index[a], index[b]});
   std::sort(want.begin(), want.end());
   EXPECT_EQ(all, want);
+}
+
+// A large search is cut at the median of the boxes' x centres, the halves searched side by
+// side and the pairs across the cut among the boxes reaching over it. Small spheres through a
+// big one's surface all around its equator and at its pole: the cuts (x = 0 first, then the
+// halves' medians) run through several crossings. One piece (an arena of one thread: no cut)
+// and three levels of cuts (an arena of four) find the same pairs, and those are the pairs
+// each crossing's faces give searched alone.
+TEST(FindIntersections, ACutSearchFindsThePairsOfOneSearch) {
+  const Mesh big = make_icosphere({.radius = 1, .subdivisions = 6});
+  const Mesh small = make_icosphere({.radius = 0.1, .subdivisions = 2});
+  std::vector<Vec3> pos;
+  Tris tris;
+  std::vector<Vec3> centres;
+  for (int k = 0; k < 8; ++k) centres.push_back({std::cos(k * M_PI / 4), std::sin(k * M_PI / 4), 0});
+  centres.push_back({0, 0, 1});
+  auto add = [&](const Mesh& m, Vec3 shift) {
+    const int first = static_cast<int>(pos.size());
+    for (auto v : m.vertices()) pos.push_back(to_glm(m.point(v)) + shift);
+    for (auto f : m.faces()) {
+      const auto c = face_corners(m, f);
+      tris.push_back({c[0] + first, c[1] + first, c[2] + first});
+    }
+  };
+  add(big, Vec3(0));
+  const int big_faces = static_cast<int>(tris.size());
+  for (const Vec3& c : centres) add(small, c);
+
+  Pairs one_piece, cut;
+  tbb::task_arena(1).execute([&] { one_piece = find_intersections(pos, tris); });
+  tbb::task_arena(4).execute([&] { cut = find_intersections(pos, tris); });
+  ASSERT_FALSE(one_piece.empty());
+  EXPECT_EQ(cut, one_piece);
+
+  Pairs want;
+  for (const Vec3& centre : centres) {
+    Tris near;
+    std::vector<int> index;
+    for (int f = 0; f < static_cast<int>(tris.size()); ++f) {
+      const Vec3 c = (pos[tris[f][0]] + pos[tris[f][1]] + pos[tris[f][2]]) / 3.0;
+      if (glm::length(c - centre) < 0.2) {
+        near.push_back(tris[f]);
+        index.push_back(f);
+      }
+    }
+    const Pairs found = find_intersections(pos, near);
+    EXPECT_FALSE(found.empty()) << "the sphere at " << centre.x << ", " << centre.y;
+    for (auto [a, b] : found) want.push_back({index[a], index[b]});
+  }
+  std::sort(want.begin(), want.end());
+  EXPECT_EQ(cut, want);
+  for (auto [a, b] : cut) EXPECT_TRUE(a < big_faces && b >= big_faces) << a << " " << b;
 }
 
 }  // namespace
