@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <unordered_set>
+#include <utility>
 
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
@@ -13,7 +14,12 @@ namespace geotext {
 
 // The topology is read off the halfedges here, in one pass without a sort (the triangle-list
 // check would sort every edge again on the check's thread); only the pair test needs a copy.
-BaseCheckTask::BaseCheckTask(const Mesh& mesh) : topology_(check_topology(mesh)) {
+BaseCheckTask::BaseCheckTask(const Mesh& mesh) { copy(mesh); }
+
+BaseCheckTask::BaseCheckTask(const Mesh& mesh, ReadWhenStarted) : unread_(&mesh) {}
+
+void BaseCheckTask::copy(const Mesh& mesh) {
+  topology_ = check_topology(mesh);
   positions_.reserve(mesh.n_vertices());
   for (auto v : mesh.vertices()) positions_.push_back(to_glm(mesh.point(v)));
   triangles_.reserve(mesh.n_faces());
@@ -29,6 +35,7 @@ void BaseCheckTask::start() {
   std::call_once(started_, [this] {
     future_ = std::async(std::launch::async, [this] {
                 const auto t0 = Clock::now();
+                if (unread_) copy(*std::exchange(unread_, nullptr));
                 BaseCheck check;
                 check.topology = topology_;
                 check.intersecting = find_intersections(positions_, triangles_, 0, &cancel_);

@@ -33,7 +33,12 @@ struct BaseCheck {
 // positions and triangles, so the mesh may move or go while the check runs.
 class BaseCheckTask {
  public:
+  // Copies the mesh now.
   explicit BaseCheckTask(const Mesh& mesh);
+  // Reads `mesh` on the check's own thread once started, so that the caller's thread does not
+  // wait for the copy: `mesh` must outlive the task and not change (PipelineMesh owns both).
+  struct ReadWhenStarted {};
+  BaseCheckTask(const Mesh& mesh, ReadWhenStarted);
   ~BaseCheckTask();  // a check still running is cancelled and waited for
   BaseCheckTask(const BaseCheckTask&) = delete;
   BaseCheckTask& operator=(const BaseCheckTask&) = delete;
@@ -43,6 +48,9 @@ class BaseCheckTask {
   const BaseCheck& result();  // the check (started here when it was not); waits for it
 
  private:
+  void copy(const Mesh& mesh);
+
+  const Mesh* unread_ = nullptr;  // the mesh still to copy (ReadWhenStarted)
   TopologyCheck topology_;
   std::vector<Vec3> positions_;
   std::vector<std::array<int, 3>> triangles_;

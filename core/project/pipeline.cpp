@@ -4,7 +4,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
+
+#include <tbb/task_group.h>
 
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
@@ -314,30 +317,42 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
 
 namespace {
 
-std::unique_ptr<BaseCheckTask> base_check_of(const Mesh& mesh, bool start) {
-  auto task = std::make_unique<BaseCheckTask>(mesh);
-  if (start) task->start();
-  return task;
+// The picking BVH, with the geometry cache built into `geometry` on a oneTBB task beside it:
+// the two only read the mesh, and the BVH's own parallel build takes whatever core the
+// geometry leaves.
+SurfaceQuery query_beside_geometry(const Mesh& mesh, MeshGeometry& geometry) {
+  tbb::task_group beside;
+  beside.run([&] { geometry = make_mesh_geometry(mesh); });
+  std::optional<SurfaceQuery> query;
+  try {
+    query.emplace(mesh);
+  } catch (...) {
+    beside.wait();
+    throw;
+  }
+  beside.wait();
+  return std::move(*query);
 }
 
 }  // namespace
 
-// Members are initialised in their order: the mesh first (read in place), then the check
-// that copies it, then the caches it runs beside.
+// Members are initialised in their order: the mesh first (read in place), the check that
+// reads it once started, then the caches. The check starts when the caches are built, so
+// that the load has both cores (docs/ARCHITECTURE.md, "Loading").
 PipelineMesh::PipelineMesh(const std::filesystem::path& path, bool start_base_check)
     : load(load_mesh(path, mesh)),
       file(path.string()),
-      base_check(base_check_of(mesh, start_base_check)),
-      geometry(make_mesh_geometry(mesh)),
-      query(mesh) {}
+      base_check(std::make_unique<BaseCheckTask>(mesh, BaseCheckTask::ReadWhenStarted{})),
+      query(query_beside_geometry(mesh, geometry)) {
+  if (start_base_check) base_check->start();
+}
 
 PipelineMesh::PipelineMesh(const Mesh& m, std::string f, LoadReport l)
     : mesh(m),  // the one copy: OpenMesh meshes have no move constructor
       load(std::move(l)),
       file(std::move(f)),
-      base_check(base_check_of(mesh, false)),
-      geometry(make_mesh_geometry(mesh)),
-      query(mesh) {}
+      base_check(std::make_unique<BaseCheckTask>(mesh, BaseCheckTask::ReadWhenStarted{})),
+      query(query_beside_geometry(mesh, geometry)) {}
 
 std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string file,
                                                        LoadReport load) {

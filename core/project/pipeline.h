@@ -37,8 +37,8 @@ namespace geotext {
 // shareable across threads afterwards.
 struct PipelineMesh {
   // Reads `path` straight into `mesh` (OpenMesh meshes cannot be moved, only copied) and
-  // builds the caches; with `start_base_check` the base check starts as soon as the mesh is
-  // read, beside the caches. Throws IoError as load_mesh does.
+  // builds the caches; with `start_base_check` the base check starts once they are built.
+  // Throws IoError as load_mesh does.
   PipelineMesh(const std::filesystem::path& path, bool start_base_check);
   // The caches for a copy of `mesh`; the base check is not started.
   PipelineMesh(const Mesh& mesh, std::string file, LoadReport load);
@@ -57,8 +57,8 @@ struct PipelineMesh {
 std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string file = "",
                                                        LoadReport load = {});
 // load_mesh(path) and the caches, timed in load_ms. With `start_base_check` (what builds
-// need) the base check starts as soon as the mesh is read, beside the caches; a caller that
-// only lays text out leaves it unstarted. Throws IoError as load_mesh does.
+// need) the base check starts in the background once they are built; a caller that only
+// lays text out leaves it unstarted. Throws IoError as load_mesh does.
 std::shared_ptr<const PipelineMesh> load_pipeline_mesh(const std::filesystem::path& path,
                                                        bool start_base_check = true);
 

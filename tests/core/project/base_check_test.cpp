@@ -34,6 +34,24 @@ TEST(BaseCheck, FindsTheCrossingOfTwoBoxesAndNothingInOne) {
   EXPECT_TRUE(alone.result().intersecting.empty());
 }
 
+// A task that reads its mesh on its own thread when started gives what a task that copied
+// the mesh gives: the same pairs and topology figures.
+TEST(BaseCheck, ReadingTheMeshWhenStartedGivesTheSameCheck) {
+  const Mesh crossing = box_with_a_cube_through_its_side();
+  BaseCheckTask copied(crossing);
+  BaseCheckTask deferred(crossing, BaseCheckTask::ReadWhenStarted{});
+  EXPECT_FALSE(deferred.ready());
+  deferred.start();
+  const BaseCheck& a = copied.result();
+  const BaseCheck& b = deferred.result();
+  ASSERT_FALSE(b.intersecting.empty());
+  EXPECT_EQ(b.intersecting, a.intersecting);
+  EXPECT_EQ(b.topology.boundary_edges, a.topology.boundary_edges);
+  EXPECT_EQ(b.topology.components, a.topology.components);
+  EXPECT_EQ(b.topology.manifold, a.topology.manifold);
+  EXPECT_EQ(b.topology.closed, a.topology.closed);
+}
+
 TEST(BaseCheck, ADegenerateFaceIsItsOwnPair) {
   // A closed tetrahedron whose fourth corner sits on the edge between the first two: face 1
   // has collinear corners (and the others lie flat on each other).
