@@ -1,9 +1,12 @@
 // Glyph collision boxes; see glyph_box.h.
 #include "core/layout/glyph_box.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/geodesic/trace_geodesic.h"
 #include "core/layout/glyph_overlap.h"
@@ -139,13 +142,17 @@ bool glyph_boxes_overlap(BoxTestContext& ctx, GlyphBox& a, const GlyphBox& b) {
   // rectangle there), and only where the surface brings the two together at all.
   if (glm::length(a.world_centre - b.world_centre) > a.world_radius + b.world_radius + ctx.eps) return false;
   if (a.surface.empty()) a.surface = surface_outline(ctx, a);
-  std::vector<Vec2> pa;
-  for (const SurfacePoint& p : a.surface) {
-    const LogMap lm = log_map(ctx.geom, b.origin.point, p, ctx.path);
-    if (!lm.ok) continue;
+  // The corners' log maps are independent shortest paths: found on all cores, kept in order.
+  std::vector<std::optional<Vec2>> at(a.surface.size());
+  tbb::parallel_for(size_t{0}, a.surface.size(), [&](size_t i) {
+    const LogMap lm = log_map(ctx.geom, b.origin.point, a.surface[i], ctx.path);
+    if (!lm.ok) return;
     const Vec2 v = lm.direction * lm.length;
-    pa.emplace_back(glm::dot(v, b.origin.T_face), glm::dot(v, b.origin.N_face));
-  }
+    at[i] = Vec2(glm::dot(v, b.origin.T_face), glm::dot(v, b.origin.N_face));
+  });
+  std::vector<Vec2> pa;
+  for (const auto& q : at)
+    if (q) pa.push_back(*q);
   if (pa.size() < 3) return false;
   const std::vector<Vec2> pb = b.mapping == Mapping::Static
                                    ? std::vector<Vec2>{{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}}

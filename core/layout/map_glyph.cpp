@@ -1,8 +1,13 @@
 // Static and dynamic glyph mapping; see map_glyph.h.
 #include "core/layout/map_glyph.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "core/geodesic/trace_geodesic.h"
 #include "core/layout/layout_text.h"
@@ -105,27 +110,39 @@ GlyphMapping map_glyph(const MeshGeometry& geom, const PlacementCurve& curve, co
   gm.points.resize(n);
   gm.world.resize(n);
   gm.chart.resize(n);
+  // Each point is traced on its own: all on all cores (chunks of eight, a trace being about
+  // a microsecond), then the flags and counts gathered in order, as one loop gives them.
+  std::vector<std::uint8_t> hit(n, 0), stopped(n, 0);
+  std::vector<double> h_kappa(n, 0.0);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 8), [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t i = r.begin(); i != r.end(); ++i) {
+      const Vec2 q = sk.em[i] * scale;
+      Traced t;
+      if (mapping == Mapping::Static) {
+        t = trace(geom, o.point, o.T_face * q.x + o.N_face * q.y);
+        gm.chart[i] = od.position + od.T * q.x + od.N * q.y;
+      } else {
+        const double sx = along_parallel(line, s_origin, q.x);
+        const ExtendedFrame f = q.x == 0.0 ? gm.origin : frame_at(geom, curve, sx);
+        t = trace(geom, f.frame.point, f.frame.N_face * q.y);
+        t.hit_boundary = t.hit_boundary || f.hit_boundary;
+        t.stopped = t.stopped || f.trace_stopped;
+        h_kappa[i] = q.y * f.frame.kappa_g;
+        const DevelopedFrame fd = q.x == 0.0 ? od : developed_frame(dev, sx);
+        gm.chart[i] = fd.position + fd.N * q.y;
+      }
+      hit[i] = t.hit_boundary;
+      stopped[i] = t.stopped;
+      gm.points[i] = t.end;
+      gm.world[i] = position(geom, t.end);
+    }
+  });
   for (size_t i = 0; i < n; ++i) {
     const Vec2 q = sk.em[i] * scale;
-    Traced t;
-    if (mapping == Mapping::Static) {
-      t = trace(geom, o.point, o.T_face * q.x + o.N_face * q.y);
-      gm.chart[i] = od.position + od.T * q.x + od.N * q.y;
-    } else {
-      const double sx = along_parallel(line, s_origin, q.x);
-      const ExtendedFrame f = q.x == 0.0 ? gm.origin : frame_at(geom, curve, sx);
-      t = trace(geom, f.frame.point, f.frame.N_face * q.y);
-      t.hit_boundary = t.hit_boundary || f.hit_boundary;
-      t.stopped = t.stopped || f.trace_stopped;
-      gm.max_h_kappa = std::max(gm.max_h_kappa, q.y * f.frame.kappa_g);
-      const DevelopedFrame fd = q.x == 0.0 ? od : developed_frame(dev, sx);
-      gm.chart[i] = fd.position + fd.N * q.y;
-    }
     if (q.x != 0.0 || q.y != 0.0) ++gm.traces;
-    gm.hit_boundary = gm.hit_boundary || t.hit_boundary;
-    gm.trace_stopped = gm.trace_stopped || t.stopped;
-    gm.points[i] = t.end;
-    gm.world[i] = position(geom, t.end);
+    if (mapping == Mapping::Dynamic) gm.max_h_kappa = std::max(gm.max_h_kappa, h_kappa[i]);
+    gm.hit_boundary = gm.hit_boundary || hit[i];
+    gm.trace_stopped = gm.trace_stopped || stopped[i];
   }
   return gm;
 }
