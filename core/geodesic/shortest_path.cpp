@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
+#include <functional>
 #include <tuple>
 
 #include "core/base/conventions.h"
@@ -56,28 +56,43 @@ Vec3 crossing_towards(Vec3 A, Vec3 B, Vec3 p, Vec3 b) {
 // b would cross; the cost is the length of that polyline and the heuristic the straight
 // distance to b. Centroid-to-centroid costs would instead be anisotropic (cheap along the
 // triangulation's diagonals), which can pick the wrong way around a cylinder.
+using Item = std::pair<double, int>;  // A* key, face
+struct StripSearchArrays {
+  std::vector<Item> open;
+  std::vector<int> faces, targets;
+};
+
 bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
                 const PathOptions& opt, std::vector<int>& strip, PathResult& result) {
   FaceScratch& s = thread_face_scratch();
   s.reset();
   const Vec3 pa = position(geom, a), pb = position(geom, b);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  std::vector<int> faces;
+  // The open list (a binary heap, as std::priority_queue keeps it) and the end faces reuse
+  // this thread's arrays: most searches visit a few dozen faces, where allocating them
+  // would cost as much as the search.
+  thread_local StripSearchArrays arrays;
+  std::vector<Item>& open = arrays.open;
+  open.clear();
+  const auto push = [&open](Item item) {
+    open.push_back(item);
+    std::push_heap(open.begin(), open.end(), std::greater<>());
+  };
+  std::vector<int>& faces = arrays.faces;
   incident_faces(geom, a, faces);
   for (int f : faces) {
     FaceScratch::Entry& e = s.touch(f);
     e.cost = 0.0;
     e.point = pa;
     e.parent = -1;
-    open.push({opt.heuristic_weight * glm::length(pa - pb), f});
+    push({opt.heuristic_weight * glm::length(pa - pb), f});
   }
-  std::vector<int> targets;
+  std::vector<int>& targets = arrays.targets;
   incident_faces(geom, b, targets);
   int goal = -1;
   while (!open.empty()) {
-    const auto [key, f] = open.top();
-    open.pop();
+    std::pop_heap(open.begin(), open.end(), std::greater<>());
+    const auto [key, f] = open.back();
+    open.pop_back();
     FaceScratch::Entry& ef = *s.find(f);
     if (ef.closed) continue;
     ef.closed = 1;
@@ -108,7 +123,7 @@ bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePo
       eg.cost = c;
       eg.point = x;
       eg.parent = f;
-      open.push({c + opt.heuristic_weight * glm::length(x - pb), g});
+      push({c + opt.heuristic_weight * glm::length(x - pb), g});
     }
   }
   if (goal < 0) {
