@@ -172,9 +172,10 @@ bool release_large(void* p) {
   return true;
 }
 
+// A large block that cannot be mapped is not tried with malloc, which would map it the same
+// way (or, under a sanitizer, abort on an impossible size instead of failing).
 void* try_allocate(std::size_t n) {
-  if (n >= kLargeBlock)
-    if (void* p = allocate_large(n)) return p;
+  if (n >= kLargeBlock) return allocate_large(n);
   return std::malloc(n == 0 ? 1 : n);
 }
 

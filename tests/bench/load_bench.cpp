@@ -91,8 +91,9 @@ void BM_BaseCheck(benchmark::State& state) {
 }
 
 // What `times_ms.load` measures: the file to a mesh with its caches (load_ms, the counter),
-// alone or with the base check started beside them as emboss and build do (the check is
-// cancelled after each run; its own time is BM_BaseCheck).
+// alone or with the base check started once they are built, as emboss and build do (the
+// check is cancelled after each run, which the wall time includes; its own time is
+// BM_BaseCheck).
 void load_pipeline_mesh_timed(benchmark::State& state, bool start_base_check) {
   const fs::path& f = model(static_cast<int>(state.range(0)));
   if (skip_missing(state, f)) return;
@@ -106,7 +107,7 @@ void load_pipeline_mesh_timed(benchmark::State& state, bool start_base_check) {
   state.counters["load_ms"] = load_ms;
 }
 void BM_LoadPipelineMesh(benchmark::State& state) { load_pipeline_mesh_timed(state, false); }
-void BM_LoadPipelineMeshBesideBaseCheck(benchmark::State& state) { load_pipeline_mesh_timed(state, true); }
+void BM_LoadPipelineMeshStartingBaseCheck(benchmark::State& state) { load_pipeline_mesh_timed(state, true); }
 
 #define LOAD_MODELS(bm) BENCHMARK(bm)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime()
 LOAD_MODELS(BM_ReadMesh);
@@ -114,7 +115,7 @@ LOAD_MODELS(BM_MeshGeometry);
 LOAD_MODELS(BM_SurfaceQuery);
 LOAD_MODELS(BM_BaseCheck);
 LOAD_MODELS(BM_LoadPipelineMesh);
-LOAD_MODELS(BM_LoadPipelineMeshBesideBaseCheck);
+LOAD_MODELS(BM_LoadPipelineMeshStartingBaseCheck);
 
 }  // namespace
 }  // namespace geotext
