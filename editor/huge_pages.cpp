@@ -22,6 +22,7 @@
 // and is not listed goes to free), so small blocks pay one bit test.
 #include "editor/huge_pages.h"
 
+#include <malloc.h>
 #include <sys/mman.h>
 
 #include <cstdint>
@@ -200,6 +201,17 @@ void* allocate_nothrow(std::size_t n) noexcept {
 void release(void* p) noexcept {
   if (!release_large(p)) std::free(p);
 }
+
+// Blocks below kLargeBlock stay with malloc; glibc would give those above 128 KiB mappings
+// of their own (or trim them off the heap's top) when freed and fault them in again at the
+// next allocation, so every rebuild of a mid-sized mesh's arrays paid first-touch faults.
+// A fixed mmap threshold at glibc's own dynamic maximum (32 MiB) and a trim threshold above
+// it keep them on the heap for reuse.
+const bool kMallocTuned = [] {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  return true;
+}();
 
 }  // namespace
 

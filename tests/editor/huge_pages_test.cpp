@@ -3,6 +3,7 @@
 #include "editor/huge_pages.h"
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <cstdint>
 #include <cstdlib>
@@ -71,6 +72,15 @@ TEST(HugePages, SmallBlocksStayWithMalloc) {
   for (int i = 0; i < 1000; ++i) small.emplace_back(new int[64 + i]);
   std::vector<char> just_under(kLargeBlock - 1);
   EXPECT_EQ(large_block_counts().handed_out, before.handed_out);
+}
+
+// Below kLargeBlock malloc serves the block, from its heap rather than a mapping of the
+// block's own (glibc's default from 128 KiB on), so that it is reused once freed.
+TEST(HugePages, MidSizedBlocksStayOnMallocsHeap) {
+  const std::size_t mapped_before = mallinfo2().hblks;
+  std::unique_ptr<char[]> block(new char[600 << 10]);
+  std::memset(block.get(), 1, 600 << 10);
+  EXPECT_EQ(mallinfo2().hblks, mapped_before);
 }
 
 TEST(HugePages, AFreedBlockIsReusedForTheNextOfItsSize) {
