@@ -62,7 +62,11 @@ int main(int argc, char** argv) {
     }
     return verb->run(args);
   } catch (const geotext::InputError& e) {
-    std::fprintf(stderr, "%s: %s\n", where.c_str(), e.what());
+    // Verbs and their argument parser name themselves ("emboss: ..."); the line already
+    // starts with "geotext emboss: ", so that is said once.
+    std::string message = e.what();
+    if (verb && message.rfind(verb->name + ": ", 0) == 0) message.erase(0, verb->name.size() + 2);
+    std::fprintf(stderr, "%s: %s\n", where.c_str(), message.c_str());
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: internal error: %s\n", where.c_str(), e.what());

@@ -94,6 +94,9 @@ TEST_F(MakeMeshCli, BadInputExitsOneWithAClearMessage) {
     auto r = run_geotext(c.args);
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    // The verb is named once: "geotext make-mesh: ...", not "geotext make-mesh: make-mesh: ...".
+    EXPECT_EQ(r.err.rfind("geotext make-mesh: ", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.find("make-mesh: make-mesh:"), std::string::npos) << r.err;
   }
   EXPECT_FALSE(fs::exists(dir_ / "x.obj"));
   auto help = run_geotext("make-mesh --help");
