@@ -313,10 +313,6 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // The picking BVH, with the geometry cache built into `geometry` on a oneTBB task beside it:
 // the two only read the mesh, and the BVH's own parallel build takes whatever core the
 // geometry leaves.
