@@ -115,7 +115,9 @@ TEST(HugePages, ImpossibleRequestsFailAsTheStandardSays) {
   });
   EXPECT_THROW((void)::operator new(absurd), std::bad_alloc);
   EXPECT_EQ(calls, 3);
-  EXPECT_EQ(::operator new(0) == nullptr, false);
+  void* empty = ::operator new(0);  // a unique, non-null pointer
+  EXPECT_NE(empty, nullptr);
+  ::operator delete(empty);
 }
 
 TEST(HugePages, ThreadsAllocatingAndFreeingTogetherLeaveNothingBehind) {
