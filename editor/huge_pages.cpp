@@ -138,38 +138,35 @@ void* allocate_large(std::size_t n) {
 }
 
 // Takes p back when it is a large block (cached, or unmapped when the cache is full);
-// false when it is not one.
+// false when it is not one. Unmapping under the lock keeps the cache and the mappings in
+// step whatever fails; it is rare (a block past the cache's size, or the oldest ones).
 bool release_large(void* p) {
   const auto address = reinterpret_cast<std::uintptr_t>(p);
   if (address == 0 || address % kHugePage != 0) return false;
   Registry& r = registry();
-  std::vector<Mapping, MallocAllocator<Mapping>> evicted;
-  {
-    std::lock_guard<std::mutex> lock(r.mutex);
-    auto it = r.live.find(address);
-    if (it == r.live.end()) return false;
-    const Mapping m{address, it->second};
-    r.live.erase(it);
-    --r.counts.live;
-    try {
-      if (m.length <= kCachedBytes) {
-        r.cached.push_back(m);
-        r.cached_bytes += m.length;
-      } else {
-        evicted.push_back(m);
-      }
-      std::size_t oldest = 0;
-      while (r.cached_bytes > kCachedBytes) {
-        evicted.push_back(r.cached[oldest]);
-        r.cached_bytes -= r.cached[oldest].length;
-        ++oldest;
-      }
-      r.cached.erase(r.cached.begin(), r.cached.begin() + static_cast<std::ptrdiff_t>(oldest));
-    } catch (...) {  // no room to remember it: give it back now
-      munmap(p, m.length);
-    }
+  std::lock_guard<std::mutex> lock(r.mutex);
+  auto it = r.live.find(address);
+  if (it == r.live.end()) return false;
+  const Mapping m{address, it->second};
+  r.live.erase(it);
+  --r.counts.live;
+  if (m.length > kCachedBytes) {
+    munmap(p, m.length);
+    return true;
   }
-  for (const Mapping& m : evicted) munmap(reinterpret_cast<void*>(m.address), m.length);
+  try {
+    r.cached.push_back(m);
+  } catch (...) {  // no room to remember it: give it back now
+    munmap(p, m.length);
+    return true;
+  }
+  r.cached_bytes += m.length;
+  std::size_t oldest = 0;
+  for (; r.cached_bytes > kCachedBytes; ++oldest) {
+    munmap(reinterpret_cast<void*>(r.cached[oldest].address), r.cached[oldest].length);
+    r.cached_bytes -= r.cached[oldest].length;
+  }
+  r.cached.erase(r.cached.begin(), r.cached.begin() + static_cast<std::ptrdiff_t>(oldest));
   return true;
 }
 

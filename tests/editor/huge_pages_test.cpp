@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 #include <malloc.h>
+#include <sys/mman.h>
 
+#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -92,6 +94,23 @@ TEST(HugePages, AFreedBlockIsReusedForTheNextOfItsSize) {
   EXPECT_EQ(second, first);
   EXPECT_EQ(large_block_counts().reused, freed.reused + 1);
   ::operator delete(second);
+}
+
+// The cache holds 256 MiB: freeing five blocks of 64 MiB gives the oldest back to the kernel
+// (its address is no longer mapped) and keeps the newest for the next block of its size.
+TEST(HugePages, TheCacheGivesBackTheOldestBlocksPastItsSize) {
+  constexpr std::size_t kBlock = std::size_t{64} << 20;
+  std::vector<void*> blocks;
+  for (int i = 0; i < 5; ++i) blocks.push_back(::operator new(kBlock));
+  for (void* b : blocks) ::operator delete(b);
+  unsigned char page = 0;
+  errno = 0;
+  EXPECT_EQ(mincore(blocks.front(), 4096, &page), -1);
+  EXPECT_EQ(errno, ENOMEM);
+  EXPECT_EQ(mincore(blocks.back(), 4096, &page), 0);
+  void* again = ::operator new(kBlock);
+  EXPECT_EQ(again, blocks.back());
+  ::operator delete(again);
 }
 
 TEST(HugePages, AMuchLargerFreedBlockIsNotHandedOutForASmallOne) {
