@@ -12,9 +12,7 @@ target_link_libraries(geotext_bench_support PUBLIC geotext_test_support CGAL::CG
 add_executable(paper_bench ${CMAKE_CURRENT_SOURCE_DIR}/paper_bench.cpp)
 target_link_libraries(paper_bench PRIVATE geotext_bench_support geotext_warnings)
 # Benchmarks time what the executable does, its operator new included (editor/huge_pages.cpp).
-if(NOT GEOTEXT_SANITIZE)
-  target_link_libraries(paper_bench PRIVATE geotext_huge_pages)
-endif()
+target_link_libraries(paper_bench PRIVATE geotext_allocator)
 set_target_properties(paper_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 
 # Cheap correctness tests of the benchmark's own helpers (the Boolean baseline).
@@ -32,9 +30,7 @@ foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE geotext_test_support benchmark::benchmark)
-  if(NOT GEOTEXT_SANITIZE)
-    target_link_libraries(${name} PRIVATE geotext_huge_pages)
-  endif()
+  target_link_libraries(${name} PRIVATE geotext_allocator)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
 
