@@ -155,14 +155,16 @@ bool pair_intersects(const Soup& soup, int a, int b) {
 
 using PairList = std::vector<std::pair<int, int>>;
 
-// Appends the intersecting pairs among the candidates CGAL reports to `out`; every 4096
-// candidates it looks at *cancel.
+// Appends the intersecting pairs (a, b), a <= b, among the candidates CGAL reports to `out`,
+// those `tested(a, b)` lets through; every 4096 candidates it looks at *cancel.
+auto every_pair = [](int, int) { return true; };
+template <class Tested = decltype(every_pair)>
 auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& out,
-                  size_t& candidates) {
-  return [&soup, cancel, &out, &candidates](const Box* x, const Box* y) {
+                  size_t& candidates, Tested tested = every_pair) {
+  return [&soup, cancel, &out, &candidates, tested](const Box* x, const Box* y) {
     if ((++candidates & 0xfff) == 0) throw_if_cancelled(cancel);
     const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
-    if (pair_intersects(soup, a, b)) out.push_back({a, b});
+    if (tested(a, b) && pair_intersects(soup, a, b)) out.push_back({a, b});
   };
 }
 
@@ -288,12 +290,10 @@ std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec
   box_ptr.reserve(boxes.size());
   for (const Box& b : boxes) box_ptr.push_back(&b);
   size_t candidates = 0;
-  auto report = [&](const Box* x, const Box* y) {
-    if ((++candidates & 0xfff) == 0) throw_if_cancelled(cancel);
-    const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
-    if (group[a] != group[b] && pair_intersects(soup, a, b)) out.push_back({a, b});
-  };
-  CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(), report, kCutoff);
+  const auto of_two_groups = [&group](int a, int b) { return group[a] != group[b]; };
+  CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(),
+                                collect_into(soup, cancel, out, candidates, of_two_groups),
+                                kCutoff);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
