@@ -118,8 +118,9 @@ GlyphBox make_glyph_box(const CurveDevelopment& dev, const GlyphMapping& map, Ma
   return b;
 }
 
-bool glyph_boxes_overlap(BoxTestContext& ctx, GlyphBox& a, const GlyphBox& b) {
-  if (a.empty || b.empty) return false;
+double glyph_boxes_overlap_depth(BoxTestContext& ctx, GlyphBox& a, const GlyphBox& b) {
+  constexpr double kApart = -std::numeric_limits<double>::infinity();
+  if (a.empty || b.empty) return kApart;
   const CurveDevelopment& dev = ctx.dev;
   if (a.mapping == Mapping::Dynamic) {
     // On a closed curve a glyph recurs a loop further on; the copy of `a` nearest `b` along
@@ -131,16 +132,16 @@ bool glyph_boxes_overlap(BoxTestContext& ctx, GlyphBox& a, const GlyphBox& b) {
       // Near along the curve: the development is a faithful chart of both.
       if (glm::length(apply_loops(dev, a.chart_centre, loops) - b.chart_centre) >
           a.chart_radius + b.chart_radius + ctx.eps)
-        return false;
+        return kApart;
       std::vector<Vec2> pa = a.chart;
       for (Vec2& c : pa) c = apply_loops(dev, c, loops);
-      return convex_overlap(pa, b.chart, ctx.eps);
+      return convex_overlap_depth(pa, b.chart);
     }
   }
   // A static box, or a dynamic one far along the curve: in the log map at b's origin,
   // which sees a's box corners where they are on the surface (b's own box is its chart
   // rectangle there), and only where the surface brings the two together at all.
-  if (glm::length(a.world_centre - b.world_centre) > a.world_radius + b.world_radius + ctx.eps) return false;
+  if (glm::length(a.world_centre - b.world_centre) > a.world_radius + b.world_radius + ctx.eps) return kApart;
   if (a.surface.empty()) a.surface = surface_outline(ctx, a);
   // The corners' log maps are independent shortest paths: found on all cores, kept in order.
   std::vector<std::optional<Vec2>> at(a.surface.size());
@@ -153,11 +154,15 @@ bool glyph_boxes_overlap(BoxTestContext& ctx, GlyphBox& a, const GlyphBox& b) {
   std::vector<Vec2> pa;
   for (const auto& q : at)
     if (q) pa.push_back(*q);
-  if (pa.size() < 3) return false;
+  if (pa.size() < 3) return kApart;
   const std::vector<Vec2> pb = b.mapping == Mapping::Static
                                    ? std::vector<Vec2>{{b.x0, b.y0}, {b.x1, b.y0}, {b.x1, b.y1}, {b.x0, b.y1}}
                                    : local_chart(b);
-  return convex_overlap(convex_hull(pa), pb, ctx.eps);
+  return convex_overlap_depth(convex_hull(pa), pb);
+}
+
+bool glyph_boxes_overlap(BoxTestContext& ctx, GlyphBox& a, const GlyphBox& b) {
+  return glyph_boxes_overlap_depth(ctx, a, b) > ctx.eps;
 }
 
 }  // namespace geotext

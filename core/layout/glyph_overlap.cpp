@@ -173,9 +173,10 @@ int count_surface_turnbacks(const MeshGeometry& geom, const std::vector<MappedCo
   return count;
 }
 
-bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps) {
-  if (a.size() < 3 || b.size() < 3) return false;
-  auto separated_on_edges_of = [&](const std::vector<Vec2>& p) {
+double convex_overlap_depth(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  if (a.size() < 3 || b.size() < 3) return -std::numeric_limits<double>::infinity();
+  double depth = std::numeric_limits<double>::infinity();
+  auto on_edges_of = [&](const std::vector<Vec2>& p) {
     const size_t n = p.size();
     for (size_t i = 0; i < n; ++i) {
       const Vec2 e = p[(i + 1) % n] - p[i];
@@ -192,11 +193,16 @@ bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, doub
         bmin = std::min(bmin, glm::dot(q, axis));
         bmax = std::max(bmax, glm::dot(q, axis));
       }
-      if (std::min(amax, bmax) - std::max(amin, bmin) <= eps) return true;
+      depth = std::min(depth, std::min(amax, bmax) - std::max(amin, bmin));
     }
-    return false;
   };
-  return !separated_on_edges_of(a) && !separated_on_edges_of(b);
+  on_edges_of(a);
+  on_edges_of(b);
+  return depth;
+}
+
+bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps) {
+  return convex_overlap_depth(a, b) > eps;
 }
 
 std::vector<Vec2> convex_hull(const std::vector<Vec2>& points) {

@@ -19,6 +19,7 @@
 #include "core/layout/glyph_box.h"
 #include "core/layout/glyph_overlap.h"
 #include "core/layout/map_glyph.h"
+#include "core/layout/search_shift.h"
 
 namespace geotext {
 namespace {
@@ -48,24 +49,6 @@ struct GlyphState {
   double outlines_s = std::numeric_limits<double>::quiet_NaN();
   MappedGlyph outlines;
 };
-
-// Smallest shift d in (0, limit] for which bad(d) is false: doubling steps from `step`,
-// then bisection to `tol`. nullopt when even the limit is bad.
-template <class Bad>
-std::optional<double> search_shift(Bad bad, double step, double limit, double tol) {
-  if (!(limit > 0)) return std::nullopt;
-  double lo = 0.0, hi = std::min(step, limit);
-  while (bad(hi)) {
-    if (hi >= limit) return std::nullopt;
-    lo = hi;
-    hi = std::min(2 * hi, limit);
-  }
-  for (int it = 0; it < 40 && hi - lo > tol; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (bad(mid) ? lo : hi) = mid;
-  }
-  return hi;
-}
 
 // Outlines: each segment's mapped control points joined by a geodesic line or Bézier, one
 // closed SurfacePath per contour.
@@ -301,10 +284,21 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
     return (opt.mapping == Mapping::Dynamic && folds(g)) || surface_folds(g, k);
   };
   BoxTestContext box_test{geom, curve, dev, opt.path, 1e-7 * scale};
+  // Whether g's box overlaps an earlier glyph's, with its clearance: eps less the deepest
+  // overlap met (+infinity when no earlier box is near enough to compare). Nearest first: a
+  // glyph that collides almost always meets the one just before it, and the answer is the
+  // same in any order.
   auto collides = [&](const GlyphState& g, int k) {
-    for (int j = 0; j < k; ++j)
-      if (glyph_boxes_overlap(box_test, gs[j].box, g.box)) return true;
-    return false;
+    ShiftProbe p{false, std::numeric_limits<double>::infinity()};
+    for (int j = k - 1; j >= 0; --j) {
+      const double depth = glyph_boxes_overlap_depth(box_test, gs[j].box, g.box);
+      p.clearance = std::min(p.clearance, box_test.eps - depth);
+      if (depth > box_test.eps) {
+        p.bad = true;
+        break;
+      }
+    }
+    return p;
   };
 
   double carry = 0.0;
@@ -347,7 +341,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
         GlyphState trial = g;
         auto bad = [&](double d) {
           map_at(trial, s_here + d);
-          return folds(trial);
+          return ShiftProbe::only(folds(trial));
         };
         if (auto d = search_shift(bad, step, limit_from(s_here), tol)) {
           mg.self_intersection_shift = *d;
@@ -370,8 +364,9 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
         GlyphState trial = g;
         auto bad = [&](double d) {
           map_at(trial, s_here + d);
-          if (trial.map.hit_boundary || trial.map.trace_stopped) return true;  // no better there
-          return folded(trial, k);
+          // A place past the boundary or where a trace stops is no better.
+          const bool lost = trial.map.hit_boundary || trial.map.trace_stopped;
+          return ShiftProbe::only(lost || folded(trial, k));
         };
         if (auto d = search_shift(bad, step, limit_from(s_here), tol)) {
           mg.self_intersection_shift += *d;
@@ -392,7 +387,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
 
     if (opt.avoid_collisions) {
       t0 = Clock::now();
-      if (collides(g, k)) {
+      if (const ShiftProbe here = collides(g, k); here.bad) {
         ++tm.collisions;
         const double s_here = g.s;
         GlyphState trial = g;
@@ -403,8 +398,8 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
           map_at(trial, s_here + d);
           return collides(trial, k);
         };
-        auto clear_and_flat = [&](double d) { return clear(d) || folded(trial, k); };
-        std::optional<double> d = search_shift(clear, step, limit_from(s_here), tol);
+        auto clear_and_flat = [&](double d) { return ShiftProbe::only(clear(d).bad || folded(trial, k)); };
+        std::optional<double> d = search_shift(clear, step, limit_from(s_here), tol, here.clearance);
         bool folds_there = false;
         if (d && fold_test) {
           map_at(g, s_here + *d);
