@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <tuple>
 
 #include "core/base/errors.h"
 #include "core/geodesic/trace_geodesic.h"
@@ -163,8 +164,7 @@ PlacementCurve make_placement_curve(const MeshGeometry& geom, const std::vector<
   tbb::parallel_for(0, spans, [&](int i) {
     if (coincident(i)) return;
     const int j = (i + 1) % m;
-    ahead[i] = log_map(geom, P[i], P[j], options.path);
-    back[i] = log_map(geom, P[j], P[i], options.path);
+    std::tie(ahead[i], back[i]) = log_maps_both_ways(geom, P[i], P[j], options.path);
   });
   for (int i = 0; i < spans; ++i) {
     const int j = (i + 1) % m;

@@ -277,6 +277,55 @@ SurfacePath reversed(const MeshGeometry& geom, const SurfacePath& path) {
 PathResult shortest_path_ordered(const MeshGeometry& geom, const SurfacePoint& a,
                                  const SurfacePoint& b, const PathOptions& opt);
 
+// The log map at a of the shortest path p from a.
+LogMap log_map_along(const MeshGeometry& geom, const SurfacePoint& a, const PathResult& p) {
+  LogMap lm;
+  lm.start = a;
+  if (!p.ok) {
+    lm.failure = p.failure;
+    return lm;
+  }
+  lm.ok = true;
+  if (p.path.points.size() < 2 || p.length == 0.0) return lm;
+  const auto& pts = p.path.points;
+  // The direction is that of the first segment longer than the snap tolerance: segments
+  // before it cross zero-area faces (or join coincident vertices), and their direction is
+  // rounding noise. If none is, the longest one.
+  auto segment = [&](size_t i) {
+    return layout_position(geom, point_in_face(geom, pts[i].face, pts[i + 1])) -
+           layout_position(geom, pts[i]);
+  };
+  size_t k = 0;
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const double len = glm::length(segment(i));
+    if (len > face_tolerance(geom, pts[i].face)) {
+      k = i;
+      break;
+    }
+    if (len > glm::length(segment(k))) k = i;
+  }
+  const Vec2 d = segment(k);
+  GEOTEXT_ASSERT(glm::length(d) > 0.0, "log_map: a path of nonzero length has only zero-length segments");
+  lm.start = pts[k];
+  lm.start_direction = glm::normalize(d);
+  // Carried back over the zero-length segments: each point lies in the previous one's face.
+  Vec2 dir = lm.start_direction;
+  for (size_t j = k; j > 0; --j) dir = direction_in_face(geom, pts[j], pts[j].face, dir, pts[j - 1].face);
+  lm.direction = glm::normalize(direction_in_face(geom, pts[0], pts[0].face, dir, a.face));
+  lm.length = p.length;
+  return lm;
+}
+
+// The canonical search's result as the path from `from`, its far end, walks it: backwards.
+PathResult walked_back(const MeshGeometry& geom, PathResult r, const SurfacePoint& from) {
+  if (r.ok) {
+    r.path = reversed(geom, r.path);
+  } else {
+    r.path.points = {from};
+  }
+  return r;
+}
+
 }  // namespace
 
 // Computed in a canonical direction and reversed when needed, so path(a, b) and path(b, a)
@@ -284,16 +333,23 @@ PathResult shortest_path_ordered(const MeshGeometry& geom, const SurfacePoint& a
 PathResult shortest_path(const MeshGeometry& geom, const SurfacePoint& a_in,
                          const SurfacePoint& b_in, const PathOptions& opt) {
   const SurfacePoint a = classify(geom, a_in), b = classify(geom, b_in);
-  if (point_key(geom, b) < point_key(geom, a)) {
-    PathResult r = shortest_path_ordered(geom, b, a, opt);
-    if (r.ok) {
-      r.path = reversed(geom, r.path);
-    } else {
-      r.path.points = {a};
-    }
-    return r;
-  }
+  if (point_key(geom, b) < point_key(geom, a)) return walked_back(geom, shortest_path_ordered(geom, b, a, opt), a);
   return shortest_path_ordered(geom, a, b, opt);
+}
+
+std::pair<PathResult, PathResult> shortest_paths_both_ways(const MeshGeometry& geom, const SurfacePoint& a_in,
+                                                           const SurfacePoint& b_in, const PathOptions& opt) {
+  const SurfacePoint a = classify(geom, a_in), b = classify(geom, b_in);
+  const auto ka = point_key(geom, a), kb = point_key(geom, b);
+  if (ka == kb) return {shortest_path(geom, a_in, b_in, opt), shortest_path(geom, b_in, a_in, opt)};
+  if (kb < ka) {
+    PathResult ba = shortest_path_ordered(geom, b, a, opt);
+    PathResult ab = walked_back(geom, ba, a);
+    return {std::move(ab), std::move(ba)};
+  }
+  PathResult ab = shortest_path_ordered(geom, a, b, opt);
+  PathResult ba = walked_back(geom, ab, b);
+  return {std::move(ab), std::move(ba)};
 }
 
 namespace {
@@ -426,42 +482,13 @@ GlerpResult glerp(const MeshGeometry& geom, const SurfacePoint& a, const Surface
 
 LogMap log_map(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
                const PathOptions& options) {
-  LogMap lm;
-  lm.start = a;
-  const PathResult p = shortest_path(geom, a, b, options);
-  if (!p.ok) {
-    lm.failure = p.failure;
-    return lm;
-  }
-  lm.ok = true;
-  if (p.path.points.size() < 2 || p.length == 0.0) return lm;
-  const auto& pts = p.path.points;
-  // The direction is that of the first segment longer than the snap tolerance: segments
-  // before it cross zero-area faces (or join coincident vertices), and their direction is
-  // rounding noise. If none is, the longest one.
-  auto segment = [&](size_t i) {
-    return layout_position(geom, point_in_face(geom, pts[i].face, pts[i + 1])) -
-           layout_position(geom, pts[i]);
-  };
-  size_t k = 0;
-  for (size_t i = 0; i + 1 < pts.size(); ++i) {
-    const double len = glm::length(segment(i));
-    if (len > face_tolerance(geom, pts[i].face)) {
-      k = i;
-      break;
-    }
-    if (len > glm::length(segment(k))) k = i;
-  }
-  const Vec2 d = segment(k);
-  GEOTEXT_ASSERT(glm::length(d) > 0.0, "log_map: a path of nonzero length has only zero-length segments");
-  lm.start = pts[k];
-  lm.start_direction = glm::normalize(d);
-  // Carried back over the zero-length segments: each point lies in the previous one's face.
-  Vec2 dir = lm.start_direction;
-  for (size_t j = k; j > 0; --j) dir = direction_in_face(geom, pts[j], pts[j].face, dir, pts[j - 1].face);
-  lm.direction = glm::normalize(direction_in_face(geom, pts[0], pts[0].face, dir, a.face));
-  lm.length = p.length;
-  return lm;
+  return log_map_along(geom, a, shortest_path(geom, a, b, options));
+}
+
+std::pair<LogMap, LogMap> log_maps_both_ways(const MeshGeometry& geom, const SurfacePoint& a,
+                                             const SurfacePoint& b, const PathOptions& options) {
+  const auto [ab, ba] = shortest_paths_both_ways(geom, a, b, options);
+  return {log_map_along(geom, a, ab), log_map_along(geom, b, ba)};
 }
 
 }  // namespace geotext

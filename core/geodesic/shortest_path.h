@@ -10,6 +10,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "core/geodesic/mesh_geometry.h"
 
@@ -33,6 +34,11 @@ struct PathResult {
 // Shortest geodesic from a to b. a == b gives a one-point path of length 0.
 PathResult shortest_path(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
                          const PathOptions& options = {});
+
+// shortest_path(a, b) and shortest_path(b, a) from one search: both are found in the same
+// canonical direction, one of them walked back.
+std::pair<PathResult, PathResult> shortest_paths_both_ways(const MeshGeometry& geom, const SurfacePoint& a,
+                                                           const SurfacePoint& b, const PathOptions& options = {});
 
 // Point at fraction t of the arc length along a path (t clamped to [0, 1]); t = 0 and t = 1
 // return the path's first and last point exactly.
@@ -67,5 +73,8 @@ struct LogMap {
 };
 LogMap log_map(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePoint& b,
                const PathOptions& options = {});
+// log_map(a, b) and log_map(b, a) from one search (shortest_paths_both_ways).
+std::pair<LogMap, LogMap> log_maps_both_ways(const MeshGeometry& geom, const SurfacePoint& a,
+                                             const SurfacePoint& b, const PathOptions& options = {});
 
 }  // namespace geotext

@@ -103,5 +103,65 @@ TEST(LogMap, GeodesicTriangleAngleSumIsPiPlusEnclosedDefect) {
   EXPECT_NEAR(flat, kPi, 1e-9);
 }
 
+void expect_same_path(const PathResult& x, const PathResult& y) {
+  EXPECT_EQ(x.ok, y.ok);
+  EXPECT_EQ(x.length, y.length);
+  EXPECT_EQ(x.failure, y.failure);
+  ASSERT_EQ(x.path.points.size(), y.path.points.size());
+  for (size_t i = 0; i < x.path.points.size(); ++i) {
+    EXPECT_EQ(x.path.points[i].face, y.path.points[i].face) << "point " << i;
+    EXPECT_EQ(x.path.points[i].bary, y.path.points[i].bary) << "point " << i;
+  }
+}
+
+void expect_same_log_map(const LogMap& x, const LogMap& y) {
+  EXPECT_EQ(x.ok, y.ok);
+  EXPECT_EQ(x.direction, y.direction);
+  EXPECT_EQ(x.length, y.length);
+  EXPECT_EQ(x.start.face, y.start.face);
+  EXPECT_EQ(x.start.bary, y.start.bary);
+  EXPECT_EQ(x.start_direction, y.start_direction);
+}
+
+// Both ways from one search give what two searches give, to the bit: on a curved surface
+// with points in faces, on edges and on vertices, the same point, and two components.
+TEST(LogMap, BothWaysFromOneSearchIsTwoSearches) {
+  const MeshGeometry g = make_mesh_geometry(make_icosphere({.radius = 1, .subdivisions = 3}));
+  std::mt19937 rng(11);
+  std::vector<SurfacePoint> pts;
+  for (int i = 0; i < 24; ++i) pts.push_back(test::random_point(g, rng));
+  pts.push_back(vertex_point(g, 5, 0));
+  pts.push_back(vertex_point(g, 9, 2));
+  pts.push_back(edge_point(g, 17, 1, 0.3));
+  pts.push_back(edge_point(g, 40, 0, 0.5));
+  for (size_t i = 0; i < pts.size(); ++i)
+    for (size_t j = i; j < pts.size(); j += 3) {
+      const auto [ab, ba] = shortest_paths_both_ways(g, pts[i], pts[j]);
+      expect_same_path(ab, shortest_path(g, pts[i], pts[j]));
+      expect_same_path(ba, shortest_path(g, pts[j], pts[i]));
+      const auto [lab, lba] = log_maps_both_ways(g, pts[i], pts[j]);
+      expect_same_log_map(lab, log_map(g, pts[i], pts[j]));
+      expect_same_log_map(lba, log_map(g, pts[j], pts[i]));
+    }
+  // No path: each way says so from its own start.
+  const Mesh s = make_icosphere({.radius = 1, .subdivisions = 1});
+  std::vector<Vec3> v;
+  std::vector<std::array<int, 3>> t;
+  for (int copy = 0; copy < 2; ++copy) {
+    const int base = static_cast<int>(v.size());
+    for (auto h : s.vertices()) v.push_back(to_glm(s.point(h)) + Vec3(3.0 * copy, 0, 0));
+    for (auto f : s.faces()) {
+      const auto c = face_corners(s, f);
+      t.push_back({base + c[0], base + c[1], base + c[2]});
+    }
+  }
+  const MeshGeometry two = make_mesh_geometry(mesh_from_triangles(v, t));
+  const SurfacePoint a = test::face_point(two, 0, Vec3(1, 1, 1)), b = test::face_point(two, two.num_faces - 1, Vec3(1, 2, 1));
+  const auto [ab, ba] = shortest_paths_both_ways(two, a, b);
+  EXPECT_FALSE(ab.ok);
+  expect_same_path(ab, shortest_path(two, a, b));
+  expect_same_path(ba, shortest_path(two, b, a));
+}
+
 }  // namespace
 }  // namespace geotext
