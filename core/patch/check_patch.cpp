@@ -63,7 +63,11 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   std::vector<int> replaced = patch.replaced_faces;
   if (!std::is_sorted(replaced.begin(), replaced.end())) std::sort(replaced.begin(), replaced.end());
   auto is_replaced = [&](int f) { return std::binary_search(replaced.begin(), replaced.end(), f); };
-  std::vector<uint64_t> directed;  // every directed edge of the patch faces, sorted
+  // Every directed edge of the patch faces, sorted by the edge it lies on and then by its
+  // direction, so that an edge's two directions are neighbours in the array and one pass
+  // counts both (vertex indices are below 2^31: the key and its direction bit fit 64 bits).
+  auto edge_key = [](int a, int b) { return undirected_edge_key(a, b) << 1 | uint64_t(a > b); };
+  std::vector<uint64_t> directed;
   directed.reserve(3 * patch.faces.size());
   struct Wedge {
     int v, a, b;  // the corner at v of a face (v, a, b), counter-clockwise
@@ -72,12 +76,12 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   wedges.reserve(3 * patch.faces.size());
   for (const auto& t : patch.faces)
     for (int k = 0; k < 3; ++k) {
-      directed.push_back(directed_edge_key(t[k], t[(k + 1) % 3]));
+      directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
       wedges.push_back({t[k], t[(k + 1) % 3], t[(k + 2) % 3]});
     }
   std::sort(directed.begin(), directed.end());
-  auto count_of = [&](uint64_t key) {
-    auto [lo, hi] = std::equal_range(directed.begin(), directed.end(), key);
+  auto count_of = [&](int a, int b) {  // patch faces holding directed edge a -> b
+    auto [lo, hi] = std::equal_range(directed.begin(), directed.end(), edge_key(a, b));
     return static_cast<int>(hi - lo);
   };
   auto kept_face_with = [&](int a, int b) {  // a kept base face holding directed edge a -> b
@@ -90,16 +94,19 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
     auto h = base.find_halfedge(VertexHandle(a), VertexHandle(b));
     return h.is_valid() && !base.face_handle(h).is_valid();
   };
-  for (size_t i = 0; i < directed.size();) {
-    size_t j = i;
-    while (j < directed.size() && directed[j] == directed[i]) ++j;
-    const uint64_t k = directed[i];
-    const int c = static_cast<int>(j - i);
-    i = j;
-    int a = static_cast<int>(k >> 32), b = static_cast<int>(k & 0xffffffffu);
-    if (c > 1 || kept_face_with(a, b)) ++out.duplicate_edges;
-    const int opposite = count_of(directed_edge_key(b, a)) + (kept_face_with(b, a) ? 1 : 0);
+  // Directed edge a -> b held by `count` patch faces, its reverse by `reverse` of them.
+  auto tally = [&](int a, int b, int count, int reverse) {
+    if (count > 1 || kept_face_with(a, b)) ++out.duplicate_edges;
+    const int opposite = reverse + (kept_face_with(b, a) ? 1 : 0);
     if (opposite == 0 && !base_boundary(b, a)) ++out.open_edges;
+  };
+  for (size_t i = 0; i < directed.size();) {
+    const uint64_t edge = directed[i] >> 1;
+    int up = 0, down = 0;  // low -> high vertex, high -> low
+    for (; i < directed.size() && directed[i] >> 1 == edge; ++i) ++(directed[i] & 1 ? down : up);
+    const int lo = static_cast<int>(edge >> 32), hi = static_cast<int>(edge & 0xffffffffu);
+    if (up > 0) tally(lo, hi, up, down);
+    if (down > 0) tally(hi, lo, down, up);
   }
   // The border of the replaced region must be taken over by the patch, edge for edge.
   if (!patch.text_only) {
@@ -108,7 +115,7 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
         auto g = base.face_handle(base.opposite_halfedge_handle(h));
         if (!g.is_valid() || is_replaced(g.idx())) continue;
         int a = base.from_vertex_handle(h).idx(), b = base.to_vertex_handle(h).idx();
-        if (count_of(directed_edge_key(a, b)) == 0) ++out.open_edges;
+        if (count_of(a, b) == 0) ++out.open_edges;
       }
   }
   // Vertex fans: the link of each patch vertex must be one chain or one cycle. A wedge
