@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include "core/base/errors.h"
 #include "core/geodesic/mesh_geometry.h"
@@ -44,6 +46,21 @@ inline SurfacePoint face_point(const MeshGeometry& g, int face, Vec3 bary) {
   p.face = face;
   p.bary = bary / (bary.x + bary.y + bary.z);
   return classify(g, p);
+}
+
+// Two copies of `shape`, the second moved by `shift`: a mesh of two components.
+inline Mesh two_copies(const Mesh& shape, Vec3 shift) {
+  std::vector<Vec3> pts;
+  std::vector<std::array<int, 3>> tris;
+  for (int copy = 0; copy < 2; ++copy) {
+    const int base = static_cast<int>(pts.size());
+    for (auto v : shape.vertices()) pts.push_back(to_glm(shape.point(v)) + shift * double(copy));
+    for (auto f : shape.faces()) {
+      const auto c = face_corners(shape, f);
+      tris.push_back({base + c[0], base + c[1], base + c[2]});
+    }
+  }
+  return mesh_from_triangles(pts, tris);
 }
 
 // A random interior point of a random face.

@@ -144,18 +144,8 @@ TEST(LogMap, BothWaysFromOneSearchIsTwoSearches) {
       expect_same_log_map(lba, log_map(g, pts[j], pts[i]));
     }
   // No path: each way says so from its own start.
-  const Mesh s = make_icosphere({.radius = 1, .subdivisions = 1});
-  std::vector<Vec3> v;
-  std::vector<std::array<int, 3>> t;
-  for (int copy = 0; copy < 2; ++copy) {
-    const int base = static_cast<int>(v.size());
-    for (auto h : s.vertices()) v.push_back(to_glm(s.point(h)) + Vec3(3.0 * copy, 0, 0));
-    for (auto f : s.faces()) {
-      const auto c = face_corners(s, f);
-      t.push_back({base + c[0], base + c[1], base + c[2]});
-    }
-  }
-  const MeshGeometry two = make_mesh_geometry(mesh_from_triangles(v, t));
+  const MeshGeometry two =
+      make_mesh_geometry(test::two_copies(make_icosphere({.radius = 1, .subdivisions = 1}), Vec3(3, 0, 0)));
   const SurfacePoint a = test::face_point(two, 0, Vec3(1, 1, 1)), b = test::face_point(two, two.num_faces - 1, Vec3(1, 2, 1));
   const auto [ab, ba] = shortest_paths_both_ways(two, a, b);
   EXPECT_FALSE(ab.ok);

@@ -217,18 +217,8 @@ TEST(ShortestPath, SamePointAndNeighbouringPoints) {
 }
 
 TEST(ShortestPath, FailsClearlyAcrossComponentsAndOverBudget) {
-  const Mesh s = make_icosphere({.radius = 1, .subdivisions = 3});
-  std::vector<Vec3> pts;
-  std::vector<std::array<int, 3>> tris;
-  for (int copy = 0; copy < 2; ++copy) {
-    const int base = static_cast<int>(pts.size());
-    for (auto v : s.vertices()) pts.push_back(to_glm(s.point(v)) + Vec3(3.0 * copy, 0, 0));
-    for (auto f : s.faces()) {
-      const auto c = face_corners(s, f);
-      tris.push_back({base + c[0], base + c[1], base + c[2]});
-    }
-  }
-  const MeshGeometry g = make_mesh_geometry(mesh_from_triangles(pts, tris));
+  const MeshGeometry g =
+      make_mesh_geometry(test::two_copies(make_icosphere({.radius = 1, .subdivisions = 3}), Vec3(3, 0, 0)));
   const SurfacePoint a = test::face_point(g, 0, Vec3(1, 1, 1));
   const SurfacePoint b = test::face_point(g, g.num_faces - 1, Vec3(1, 1, 1));
   const PathResult r = shortest_path(g, a, b);
