@@ -161,8 +161,4 @@ double glyph_boxes_overlap_depth(BoxTestContext& ctx, GlyphBox& a, const GlyphBo
   return convex_overlap_depth(convex_hull(pa), pb);
 }
 
-bool glyph_boxes_overlap(BoxTestContext& ctx, GlyphBox& a, const GlyphBox& b) {
-  return glyph_boxes_overlap_depth(ctx, a, b) > ctx.eps;
-}
-
 }  // namespace geotext

@@ -51,10 +51,7 @@ struct BoxTestContext {
 // How far the boxes of `earlier` (whose surface outline is made and kept on first use) and
 // `b` overlap in the chart they are compared in (convex_overlap_depth: negative when apart);
 // -infinity when they are not compared at all (a blank glyph, balls apart, a box outline
-// with too few log maps).
+// with too few log maps). They collide when it is above ctx.eps.
 double glyph_boxes_overlap_depth(BoxTestContext& ctx, GlyphBox& earlier, const GlyphBox& b);
-
-// True when those boxes overlap by more than ctx.eps.
-bool glyph_boxes_overlap(BoxTestContext& ctx, GlyphBox& earlier, const GlyphBox& b);
 
 }  // namespace geotext

@@ -201,10 +201,6 @@ double convex_overlap_depth(const std::vector<Vec2>& a, const std::vector<Vec2>&
   return depth;
 }
 
-bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps) {
-  return convex_overlap_depth(a, b) > eps;
-}
-
 std::vector<Vec2> convex_hull(const std::vector<Vec2>& points) {
   using Point = CGAL::Exact_predicates_inexact_constructions_kernel::Point_2;
   std::vector<Point> in, hull;

@@ -43,13 +43,10 @@ int count_surface_turnbacks(const MeshGeometry& geom, const std::vector<MappedCo
 // How far convex polygons a and b (CCW or CW) overlap: the least overlap of their
 // projections on the separating axis candidates (the edge normals of both), negative when
 // an axis separates them (by that much along it). -infinity when either has fewer than 3
-// points. It changes continuously as the polygons move, which lets a search for the place
-// where they come apart interpolate instead of halving (layout_text.cpp).
+// points. Boxes overlapping by no more than a tolerance only touch. The depth changes
+// continuously as the polygons move, which lets a search for the place where they come apart
+// interpolate instead of halving (search_shift.h).
 double convex_overlap_depth(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
-
-// True when convex polygons a and b overlap by more than eps along every separating axis
-// candidate (convex_overlap_depth > eps): touching is not overlapping.
-bool convex_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double eps);
 
 // The convex hull of a point set, counter-clockwise, without collinear points (CGAL's
 // convex_hull_2 with exact predicates).

@@ -1,6 +1,7 @@
 // The search behind a glyph's shift along the curve (GeoText paper §4: a glyph that folds or
 // collides moves forward until it no longer does): the least shift at which a probe of the
-// glyph's place is no longer bad, to a tolerance. docs/ARCHITECTURE.md, "Lines and font instances".
+// glyph's place is no longer bad, to a tolerance (docs/ARCHITECTURE.md, "Lines and font
+// instances").
 #pragma once
 
 #include <algorithm>

@@ -119,7 +119,6 @@ TEST(ConvexOverlapDepth, SquaresSlidingApart) {
     const auto b = square({t, 0.2}, 1);
     // Along x the projections overlap by 1 - t (negative: a gap); along y by 0.8.
     EXPECT_NEAR(convex_overlap_depth(a, b), std::min(1.0 - t, 0.8), 1e-15) << "t " << t;
-    EXPECT_EQ(convex_overlap(a, b, 1e-9), 1.0 - t > 1e-9) << "t " << t;
   }
 }
 
@@ -133,13 +132,11 @@ TEST(ConvexOverlapDepth, ADiamondAtASquaresCorner) {
     const std::vector<Vec2> b{{c, c - 0.5}, {c + 0.5, c}, {c, c + 0.5}, {c - 0.5, c}};
     const double expected = std::min({1.5 - c, (2.5 - 2 * c) / std::sqrt(2.0), 1 / std::sqrt(2.0)});
     EXPECT_NEAR(convex_overlap_depth(a, b), expected, 1e-12) << "c " << c;
-    EXPECT_EQ(convex_overlap(a, b, 1e-9), expected > 1e-9) << "c " << c;
   }
 }
 
 TEST(ConvexOverlapDepth, TooFewPointsAreApart) {
   EXPECT_EQ(convex_overlap_depth({{0, 0}, {1, 0}}, square({0, 0}, 1)), -kInf);
-  EXPECT_FALSE(convex_overlap({{0, 0}, {1, 0}}, square({0, 0}, 1), 0.0));
 }
 
 }  // namespace
