@@ -333,12 +333,15 @@ PathResult walked_back(const MeshGeometry& geom, PathResult r, const SurfacePoin
 PathResult shortest_path(const MeshGeometry& geom, const SurfacePoint& a_in,
                          const SurfacePoint& b_in, const PathOptions& opt) {
   const SurfacePoint a = classify(geom, a_in), b = classify(geom, b_in);
-  if (point_key(geom, b) < point_key(geom, a)) return walked_back(geom, shortest_path_ordered(geom, b, a, opt), a);
+  if (point_key(geom, b) < point_key(geom, a))
+    return walked_back(geom, shortest_path_ordered(geom, b, a, opt), a);
   return shortest_path_ordered(geom, a, b, opt);
 }
 
-std::pair<PathResult, PathResult> shortest_paths_both_ways(const MeshGeometry& geom, const SurfacePoint& a_in,
-                                                           const SurfacePoint& b_in, const PathOptions& opt) {
+std::pair<PathResult, PathResult> shortest_paths_both_ways(const MeshGeometry& geom,
+                                                           const SurfacePoint& a_in,
+                                                           const SurfacePoint& b_in,
+                                                           const PathOptions& opt) {
   const SurfacePoint a = classify(geom, a_in), b = classify(geom, b_in);
   const auto ka = point_key(geom, a), kb = point_key(geom, b);
   if (ka == kb) return {shortest_path(geom, a_in, b_in, opt), shortest_path(geom, b_in, a_in, opt)};

@@ -37,8 +37,10 @@ PathResult shortest_path(const MeshGeometry& geom, const SurfacePoint& a, const 
 
 // shortest_path(a, b) and shortest_path(b, a) from one search: both are found in the same
 // canonical direction, one of them walked back.
-std::pair<PathResult, PathResult> shortest_paths_both_ways(const MeshGeometry& geom, const SurfacePoint& a,
-                                                           const SurfacePoint& b, const PathOptions& options = {});
+std::pair<PathResult, PathResult> shortest_paths_both_ways(const MeshGeometry& geom,
+                                                           const SurfacePoint& a,
+                                                           const SurfacePoint& b,
+                                                           const PathOptions& options = {});
 
 // Point at fraction t of the arc length along a path (t clamped to [0, 1]); t = 0 and t = 1
 // return the path's first and last point exactly.
