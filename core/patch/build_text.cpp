@@ -218,10 +218,13 @@ Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Pre
   // wider than the diffusion's own deviation (radius / 2), so that on a CAD part a small
   // offset's field does not reach across a crease it never diffused over.
   const double kernel = std::min(3.0 * geom.mean_edge_length, 0.5 * so.radius);
-  dir.at_vertex.resize(region.vertices.size());
-  for (size_t v = 0; v < region.vertices.size(); ++v)
-    dir.at_vertex[v] = smoothed_normal_at(geom, smooth, base_face_of(mesh, geom, region.vertices[v]),
-                                          region.vertices[v].position, kernel);
+  std::vector<int> faces(region.vertices.size());
+  std::vector<Vec3> points(region.vertices.size());
+  for (size_t v = 0; v < region.vertices.size(); ++v) {
+    faces[v] = base_face_of(mesh, geom, region.vertices[v]);
+    points[v] = region.vertices[v].position;
+  }
+  dir.at_vertex = smoothed_normals_at(geom, smooth, faces, points, kernel);
   // A radius larger than the part (a thin plate, a small box) averages normals from all its
   // sides and can point anywhere: an offset more than 60 degrees off the surface normal is
   // no emboss or engraving, so there the surface normal is kept.

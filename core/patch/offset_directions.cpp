@@ -84,37 +84,85 @@ SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<
   SmoothedNormals out;
   out.local = std::move(local);
   out.normal = std::move(w);
+  out.adjacent = std::move(adj);
   return out;
 }
 
 Vec3 smoothed_normal_at(const MeshGeometry& geom, const SmoothedNormals& field, int face,
                         const Vec3& point, double kernel) {
-  auto normal_of = [&](int f) {
-    auto it = field.local.find(f);
-    const Vec3 n = it == field.local.end() ? geom.frames[f].n : field.normal[it->second];
+  return smoothed_normals_at(geom, field, {face}, {point}, kernel).front();
+}
+
+std::vector<Vec3> smoothed_normals_at(const MeshGeometry& geom, const SmoothedNormals& field,
+                                      const std::vector<int>& faces, const std::vector<Vec3>& points,
+                                      double kernel) {
+  auto unit = [](const Vec3& n) {
     const double len = glm::length(n);
     return len > 0 ? n / len : Vec3(0.0);
   };
+  std::vector<Vec3> field_unit(field.normal.size());
+  for (size_t i = 0; i < field.normal.size(); ++i) field_unit[i] = unit(field.normal[i]);
+  auto local_of = [&](int f) {
+    auto it = field.local.find(f);
+    return it == field.local.end() ? -1 : it->second;
+  };
+  // A face of the walk: its base index and its index in the field (-1: not reached by it).
+  struct Visit {
+    int face, local;
+  };
+  // Faces seen in the current walk: those of the field by a stamp per field index, the few
+  // others in a list.
+  std::vector<unsigned> stamp(field.normal.size(), 0);
+  unsigned walk = 0;
+  std::vector<int> seen_outside;
+  std::vector<Visit> stack;
+  auto first_visit = [&](const Visit& v) {
+    if (v.local >= 0) {
+      if (stamp[v.local] == walk) return false;
+      stamp[v.local] = walk;
+      return true;
+    }
+    if (std::find(seen_outside.begin(), seen_outside.end(), v.face) != seen_outside.end()) return false;
+    seen_outside.push_back(v.face);
+    return true;
+  };
   const double k2 = kernel * kernel;
-  Vec3 sum(0.0);
-  std::vector<int> stack{face};
-  std::unordered_set<int> seen{face};
-  while (!stack.empty()) {
-    const int f = stack.back();
-    stack.pop_back();
-    const auto& c = geom.corners[f];
-    const Vec3 a = geom.positions[c[0]], b = geom.positions[c[1]], e = geom.positions[c[2]];
-    const Vec3 bary = closest_point_on_triangle(point, a, b, e);
-    const Vec3 q = bary.x * a + bary.y * b + bary.z * e;
-    const double r2 = glm::dot(q - point, q - point);
-    if (f != face && r2 >= k2) continue;  // the face holding the point always counts
-    const double w = std::max(0.0, 1.0 - r2 / k2);
-    sum += (geom.face_area[f] * w * w) * normal_of(f);
-    for (int g : geom.neighbor[f])
-      if (g >= 0 && seen.insert(g).second) stack.push_back(g);
+  std::vector<Vec3> out(points.size());
+  for (size_t p = 0; p < points.size(); ++p) {
+    const int face = faces[p];
+    const Vec3& point = points[p];
+    ++walk;
+    seen_outside.clear();
+    const Visit start{face, local_of(face)};
+    first_visit(start);
+    stack.assign(1, start);
+    Vec3 sum(0.0);
+    while (!stack.empty()) {
+      const Visit at = stack.back();
+      stack.pop_back();
+      const int f = at.face;
+      const auto& c = geom.corners[f];
+      const Vec3 a = geom.positions[c[0]], b = geom.positions[c[1]], e = geom.positions[c[2]];
+      const Vec3 bary = closest_point_on_triangle(point, a, b, e);
+      const Vec3 q = bary.x * a + bary.y * b + bary.z * e;
+      const double r2 = glm::dot(q - point, q - point);
+      if (f != face && r2 >= k2) continue;  // the face holding the point always counts
+      const double w = std::max(0.0, 1.0 - r2 / k2);
+      const Vec3 n = at.local >= 0 ? field_unit[at.local] : unit(geom.frames[f].n);
+      sum += (geom.face_area[f] * w * w) * n;
+      for (int k = 0; k < 3; ++k) {
+        const int g = geom.neighbor[f][k];
+        if (g < 0) continue;
+        // A reached face's reached neighbours are known by index; anything else is looked up.
+        const int j = at.local >= 0 && field.adjacent[at.local][k] >= 0 ? field.adjacent[at.local][k] : local_of(g);
+        const Visit next{g, j};
+        if (first_visit(next)) stack.push_back(next);
+      }
+    }
+    const double len = glm::length(sum);
+    out[p] = len > 0 ? sum / len : (start.local >= 0 ? field_unit[start.local] : unit(geom.frames[face].n));
   }
-  const double len = glm::length(sum);
-  return len > 0 ? sum / len : normal_of(face);
+  return out;
 }
 
 }  // namespace geotext

@@ -8,6 +8,7 @@
 // moved) while its directions vary slowly enough not to fold.
 #pragma once
 
+#include <array>
 #include <unordered_map>
 #include <vector>
 
@@ -23,10 +24,12 @@ struct SmoothNormalsOptions {
 // Face normals diffused over the faces within about 2 x radius of `faces` (measured over the
 // surface, centroid to centroid); the surface beyond takes no part, so the far side of a
 // thin part never does. `normal` per face reached (area-weighted, not unit); `local` maps a
-// base face to its index there.
+// base face to its index there, `adjacent` gives each reached face's neighbours across its
+// edges by that index (-1: no neighbour, or one not reached), in geom.neighbor's order.
 struct SmoothedNormals {
   std::unordered_map<int, int> local;
   std::vector<Vec3> normal;
+  std::vector<std::array<int, 3>> adjacent;
 };
 SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<int>& faces,
                                     const SmoothNormalsOptions& options);
@@ -39,5 +42,12 @@ SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<
 // fast as its corners differ, over its short width, which folds walls standing on it. Unit.
 Vec3 smoothed_normal_at(const MeshGeometry& geom, const SmoothedNormals& field, int face,
                         const Vec3& point, double kernel);
+
+// The same at many points (points[i] on base face faces[i]), equal to one call per point:
+// the faces around each point are walked by the field's own indices, without a hash lookup
+// or an allocation per face.
+std::vector<Vec3> smoothed_normals_at(const MeshGeometry& geom, const SmoothedNormals& field,
+                                      const std::vector<int>& faces, const std::vector<Vec3>& points,
+                                      double kernel);
 
 }  // namespace geotext

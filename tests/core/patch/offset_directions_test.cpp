@@ -1,12 +1,14 @@
 // The smoothed offset direction field read through its kernel (core/patch/offset_directions.h):
 // exact on a plane, close to the radial direction on a sphere (closer than the flat face
-// under the point), and the same whichever face holding a point it is read from.
+// under the point), the same whichever face holding a point it is read from, and, read at
+// many points at once, the kernel's weighted sum over every face within it.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 
 #include "core/geodesic/mesh_geometry.h"
+#include "core/geodesic/surface_query.h"
 #include "core/mesh/make_shapes.h"
 #include "core/patch/offset_directions.h"
 
@@ -83,6 +85,52 @@ TEST(SmoothedNormalAt, IsTheSameFromEitherFaceOfAnEdge) {
       }
     }
   }
+}
+
+// On a sphere the faces within a small kernel of a point are connected, so the walk around the
+// point reaches exactly those a scan of every face finds. The field covers the upper half
+// only: points in the lower half read faces it never reached (their own normals), points
+// near its edge both kinds.
+TEST(SmoothedNormalsAt, AreTheKernelSumOverEveryFaceWithinIt) {
+  IcosphereOptions io;
+  io.subdivisions = 3;
+  const MeshGeometry geom = make_mesh_geometry(make_icosphere(io));
+  std::vector<int> upper;
+  for (int f = 0; f < geom.num_faces; ++f)
+    if (point_in(geom, f, 1.0 / 3, 1.0 / 3).z > 0) upper.push_back(f);
+  SmoothNormalsOptions so;
+  so.radius = 0.1;
+  const SmoothedNormals field = smooth_face_normals(geom, upper, so);
+  ASSERT_LT(field.local.size(), static_cast<size_t>(geom.num_faces));
+  const double kernel = 0.15;
+  std::vector<int> faces;
+  std::vector<Vec3> points;
+  for (int f = 0; f < geom.num_faces; f += 2) {
+    faces.push_back(f);
+    points.push_back(point_in(geom, f, 0.2, 0.3));
+  }
+  const std::vector<Vec3> read = smoothed_normals_at(geom, field, faces, points, kernel);
+  ASSERT_EQ(read.size(), points.size());
+  int outside = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    Vec3 sum(0.0);
+    for (int g = 0; g < geom.num_faces; ++g) {
+      const auto& c = geom.corners[g];
+      const Vec3 a = geom.positions[c[0]], b = geom.positions[c[1]], e = geom.positions[c[2]];
+      const Vec3 bary = closest_point_on_triangle(points[i], a, b, e);
+      const Vec3 q = bary.x * a + bary.y * b + bary.z * e;
+      const double r2 = glm::dot(q - points[i], q - points[i]);
+      if (r2 >= kernel * kernel) continue;
+      auto it = field.local.find(g);
+      if (it == field.local.end()) ++outside;
+      const Vec3 n = glm::normalize(it == field.local.end() ? geom.frames[g].n : field.normal[it->second]);
+      const double w = 1.0 - r2 / (kernel * kernel);
+      sum += geom.face_area[g] * w * w * n;
+    }
+    EXPECT_LT(glm::length(read[i] - glm::normalize(sum)), 1e-12) << "point " << i;
+    EXPECT_LT(glm::length(read[i] - smoothed_normal_at(geom, field, faces[i], points[i], kernel)), 1e-15);
+  }
+  EXPECT_GT(outside, 0);
 }
 
 }  // namespace
