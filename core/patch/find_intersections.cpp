@@ -26,10 +26,12 @@ using Point = K::Point_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, int,
                                                       CGAL::Box_intersection_d::ID_FROM_BOX_ADDRESS>;
 
-// The cutoff below which the segment tree scans instead of splitting: CGAL's default of 10
-// suits few boxes; whole meshes (the base check) run about twice as fast at the 2000 that
-// CGAL::Polygon_mesh_processing::self_intersections uses.
-constexpr std::ptrdiff_t kCutoff = 2000;
+// The cutoff below which the segment tree scans instead of splitting (CGAL's default is 10).
+// Whole meshes (the base check) run about twice as fast at the 2000 that
+// CGAL::Polygon_mesh_processing::self_intersections uses; the few thousand boxes of a glyph
+// group's patch are searched in about 40 % less time at 150 than at 2000 or 10 ("GeoText" on
+// the 346k-face armadillo, docs/BENCHMARKS.md).
+std::ptrdiff_t cutoff_for(size_t boxes) { return boxes < 20000 ? 150 : 2000; }
 
 struct Soup {
   std::vector<Point> points;
@@ -88,9 +90,18 @@ struct Projection {
 bool apart_in_projection_at_corner(const Point& v, const Point& a1, const Point& a2,
                                    const Point& b1, const Point& b2) {
   const Projection pr(v, a1, a2);
-  if (pr.turn(v, a1, a2) == CGAL::COLLINEAR || pr.turn(v, b1, b2) == CGAL::COLLINEAR) return false;
-  auto turn = [&](const Point& p, const Point& q) { return pr.turn(v, p, q); };
-  return !wedges_overlap(turn, a1, a2, b1, b2);
+  const K::Point_2 pv = pr(v), pa1 = pr(a1), pa2 = pr(a2), pb1 = pr(b1), pb2 = pr(b2);
+  auto turn = [&pv](const K::Point_2& p, const K::Point_2& q) { return CGAL::orientation(pv, p, q); };
+  const auto wa = turn(pa1, pa2), wb = turn(pb1, pb2);
+  if (wa == CGAL::COLLINEAR || wb == CGAL::COLLINEAR) return false;
+  // wedges_overlap on the six orientations it needs, each computed once (an orientation
+  // changes sign with the order of its last two points).
+  const auto a1_b1 = turn(pa1, pb1), b1_a2 = turn(pb1, pa2), a1_b2 = turn(pa1, pb2), b2_a2 = turn(pb2, pa2);
+  auto inside = [](CGAL::Orientation whole, CGAL::Orientation from_p, CGAL::Orientation to_q) {
+    return (from_p == whole || from_p == CGAL::COLLINEAR) && (to_q == whole || to_q == CGAL::COLLINEAR);
+  };
+  return !(inside(wa, a1_b1, b1_a2) || inside(wa, a1_b2, b2_a2) || inside(wb, -a1_b1, a1_b2) ||
+           inside(wb, b1_a2, -b2_a2));
 }
 bool apart_in_projection_at_edge(const Point& p, const Point& q, const Point& r, const Point& s) {
   const Projection pr(p, q, r);
@@ -184,7 +195,7 @@ void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::ato
   if (depth == 0 || boxes.size() < kSplitAt) {
     size_t candidates = 0;
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
-                                  collect_into(soup, cancel, out, candidates), kCutoff);
+                                  collect_into(soup, cancel, out, candidates), cutoff_for(boxes.size()));
     return;
   }
   const auto mid = boxes.begin() + static_cast<std::ptrdiff_t>(boxes.size() / 2);
@@ -208,7 +219,7 @@ void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::ato
                          CGAL::box_intersection_d(left_over.begin(), left_over.end(),
                                                   right_over.begin(), right_over.end(),
                                                   collect_into(soup, cancel, across, candidates),
-                                                  kCutoff);
+                                                  cutoff_for(left_over.size() + right_over.size()));
                        });
   for (const PairList* part : {&left_pairs, &right_pairs, &across})
     out.insert(out.end(), part->begin(), part->end());
@@ -253,7 +264,7 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
     size_t candidates = 0;
     CGAL::box_intersection_d(tested_ptr.begin(), tested_ptr.end(), context_ptr.begin(),
                              context_ptr.end(), collect_into(soup, cancel, out, candidates),
-                             kCutoff);
+                             cutoff_for(tested_ptr.size() + context_ptr.size()));
   }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -293,7 +304,7 @@ std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec
   const auto of_two_groups = [&group](int a, int b) { return group[a] != group[b]; };
   CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(),
                                 collect_into(soup, cancel, out, candidates, of_two_groups),
-                                kCutoff);
+                                cutoff_for(box_ptr.size()));
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
