@@ -56,33 +56,75 @@ std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh,
 }
 
 PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
-  // Sorted arrays rather than hash maps: a patch has a few thousand faces, and this runs once
-  // per glyph group and once on the merged patch, so its allocations used to dominate it.
+  // Counting sorts over the patch's own vertex numbering rather than hash maps or comparison
+  // sorts: a patch has a few thousand faces, and this runs once per glyph group and once on
+  // the merged patch.
   PatchTopology out;
   const int nb = patch.base_vertex_count;
   std::vector<int> replaced = patch.replaced_faces;
   if (!std::is_sorted(replaced.begin(), replaced.end())) std::sort(replaced.begin(), replaced.end());
   auto is_replaced = [&](int f) { return std::binary_search(replaced.begin(), replaced.end(), f); };
-  // Every directed edge of the patch faces, sorted by the edge it lies on and then by its
-  // direction, so that an edge's two directions are neighbours in the array and one pass
-  // counts both (vertex indices are below 2^31: the key and its direction bit fit 64 bits).
-  auto edge_key = [](int a, int b) { return undirected_edge_key(a, b) << 1 | uint64_t(a > b); };
-  std::vector<uint64_t> directed;
-  directed.reserve(3 * patch.faces.size());
+  // Patch vertices numbered 0..n-1: its new vertices by index, then the base vertices its
+  // faces use, in order.
+  const int fresh = static_cast<int>(patch.vertices.size());
+  std::vector<int> base_used;
+  for (const auto& t : patch.faces)
+    for (int v : t)
+      if (v < nb) base_used.push_back(v);
+  std::sort(base_used.begin(), base_used.end());
+  base_used.erase(std::unique(base_used.begin(), base_used.end()), base_used.end());
+  const int n = fresh + static_cast<int>(base_used.size());
+  auto local_of = [&](int v) {
+    if (v >= nb) return v - nb;
+    auto it = std::lower_bound(base_used.begin(), base_used.end(), v);
+    return it != base_used.end() && *it == v ? fresh + static_cast<int>(it - base_used.begin()) : -1;
+  };
+  // Buckets by vertex (a counting sort, in face order): every directed edge of the patch
+  // faces under the lower vertex of its edge, and every face corner (its wedge) under its own.
+  struct Side {
+    int other;        // the edge's higher vertex
+    int other_local;  // its number in the patch
+    bool down;        // true: it runs from the higher vertex to the lower one
+  };
   struct Wedge {
     int v, a, b;  // the corner at v of a face (v, a, b), counter-clockwise
   };
-  std::vector<Wedge> wedges;
-  wedges.reserve(3 * patch.faces.size());
-  for (const auto& t : patch.faces)
+  const size_t corners = 3 * patch.faces.size();
+  std::vector<int> corner_local(corners);
+  std::vector<int> edge_start(n + 1, 0), wedge_start(n + 1, 0);
+  for (size_t f = 0; f < patch.faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) corner_local[3 * f + k] = local_of(patch.faces[f][k]);
+  for (size_t f = 0; f < patch.faces.size(); ++f) {
+    const auto& t = patch.faces[f];
     for (int k = 0; k < 3; ++k) {
-      directed.push_back(edge_key(t[k], t[(k + 1) % 3]));
-      wedges.push_back({t[k], t[(k + 1) % 3], t[(k + 2) % 3]});
+      const int a = t[k], b = t[(k + 1) % 3];
+      ++edge_start[(a < b ? corner_local[3 * f + k] : corner_local[3 * f + (k + 1) % 3]) + 1];
+      ++wedge_start[corner_local[3 * f + k] + 1];
     }
-  std::sort(directed.begin(), directed.end());
+  }
+  for (int v = 0; v < n; ++v) edge_start[v + 1] += edge_start[v], wedge_start[v + 1] += wedge_start[v];
+  std::vector<Side> sides(corners);
+  std::vector<Wedge> wedges(corners);
+  {
+    std::vector<int> edge_fill(edge_start.begin(), edge_start.end() - 1);
+    std::vector<int> wedge_fill(wedge_start.begin(), wedge_start.end() - 1);
+    for (size_t f = 0; f < patch.faces.size(); ++f) {
+      const auto& t = patch.faces[f];
+      for (int k = 0; k < 3; ++k) {
+        const int a = t[k], b = t[(k + 1) % 3];
+        const int la = corner_local[3 * f + k], lb = corner_local[3 * f + (k + 1) % 3];
+        sides[edge_fill[a < b ? la : lb]++] = {std::max(a, b), a < b ? lb : la, a > b};
+        wedges[wedge_fill[corner_local[3 * f + k]]++] = {a, b, t[(k + 2) % 3]};
+      }
+    }
+  }
   auto count_of = [&](int a, int b) {  // patch faces holding directed edge a -> b
-    auto [lo, hi] = std::equal_range(directed.begin(), directed.end(), edge_key(a, b));
-    return static_cast<int>(hi - lo);
+    const int low = local_of(std::min(a, b));
+    if (low < 0) return 0;
+    int count = 0;
+    for (int i = edge_start[low]; i < edge_start[low + 1]; ++i)
+      count += sides[i].other == std::max(a, b) && sides[i].down == (a > b) ? 1 : 0;
+    return count;
   };
   auto kept_face_with = [&](int a, int b) {  // a kept base face holding directed edge a -> b
     if (patch.text_only || a >= nb || b >= nb) return false;
@@ -100,13 +142,22 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
     const int opposite = reverse + (kept_face_with(b, a) ? 1 : 0);
     if (opposite == 0 && !base_boundary(b, a)) ++out.open_edges;
   };
-  for (size_t i = 0; i < directed.size();) {
-    const uint64_t edge = directed[i] >> 1;
-    int up = 0, down = 0;  // low -> high vertex, high -> low
-    for (; i < directed.size() && directed[i] >> 1 == edge; ++i) ++(directed[i] & 1 ? down : up);
-    const int lo = static_cast<int>(edge >> 32), hi = static_cast<int>(edge & 0xffffffffu);
-    if (up > 0) tally(lo, hi, up, down);
-    if (down > 0) tally(hi, lo, down, up);
+  // Each edge once, from the bucket of its lower vertex: its two directions counted together,
+  // per higher vertex (marked with the lower one's number, so nothing is cleared between).
+  std::vector<int> mark(n, -1), ups(n, 0), downs(n, 0), highs;
+  for (int v = 0; v < n; ++v) {
+    const int lo = v < fresh ? nb + v : base_used[v - fresh];
+    highs.clear();
+    for (int i = edge_start[v]; i < edge_start[v + 1]; ++i) {
+      const int h = sides[i].other_local;
+      if (mark[h] != v) mark[h] = v, ups[h] = downs[h] = 0, highs.push_back(i);
+      ++(sides[i].down ? downs[h] : ups[h]);
+    }
+    for (int i : highs) {
+      const int h = sides[i].other_local, hi = sides[i].other;
+      if (ups[h] > 0) tally(lo, hi, ups[h], downs[h]);
+      if (downs[h] > 0) tally(hi, lo, downs[h], ups[h]);
+    }
   }
   // The border of the replaced region must be taken over by the patch, edge for edge.
   if (!patch.text_only) {
@@ -121,13 +172,12 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   // Vertex fans: the link of each patch vertex must be one chain or one cycle. A wedge
   // (v, a, b) is the link's edge a -> b: every a and every b at most once, and the walk along
   // them from the chain's start (an a that is no b; any a on a cycle) visits every wedge.
-  std::sort(wedges.begin(), wedges.end(), [](const Wedge& x, const Wedge& y) { return x.v < y.v; });
   std::vector<Wedge> around;
   std::vector<int> ends;
-  for (size_t i = 0; i < wedges.size();) {
-    const int v = wedges[i].v;
-    around.clear();
-    for (; i < wedges.size() && wedges[i].v == v; ++i) around.push_back(wedges[i]);
+  for (int lv = 0; lv < n; ++lv) {
+    if (wedge_start[lv] == wedge_start[lv + 1]) continue;
+    const int v = wedges[wedge_start[lv]].v;
+    around.assign(wedges.begin() + wedge_start[lv], wedges.begin() + wedge_start[lv + 1]);
     if (!patch.text_only && v < nb)
       for (auto f : base.vf_range(VertexHandle(v))) {
         if (is_replaced(f.idx())) continue;

@@ -1,7 +1,9 @@
 // The patch topology check on hand-made patches of a closed box, each with a known answer:
 // a face replaced by itself or by a fan around a new vertex is seamless and manifold; a face
 // left out opens its three sides; a face added twice doubles its edges and its corners' fans;
-// a triangle hanging from one corner opens its sides and gives that corner a second fan.
+// a triangle hanging from one corner opens its sides and gives that corner a second fan; a
+// text-only tetrahedron of new vertices is closed, and with one face turned over, each of that
+// face's edges runs one way twice and the other way never.
 #include "core/patch/check_patch.h"
 
 #include <gtest/gtest.h>
@@ -74,6 +76,24 @@ TEST(CheckPatchTopology, ATriangleHangingFromACornerIsOpenAndNonManifold) {
   EXPECT_EQ(t.open_edges, 3);
   EXPECT_EQ(t.duplicate_edges, 0);
   EXPECT_EQ(t.non_manifold_vertices, 1);  // v: its base fan and the hanging triangle
+}
+
+TEST(CheckPatchTopology, ATetrahedronOfNewVerticesIsClosedUntilAFaceTurnsOver) {
+  Box b;
+  TextPatch solid = b.patch();
+  solid.text_only = true;
+  solid.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  const int o = b.nb;
+  solid.faces = {{o, o + 2, o + 1}, {o, o + 1, o + 3}, {o + 1, o + 2, o + 3}, {o, o + 3, o + 2}};
+  PatchTopology t = check_patch_topology(b.mesh, solid);
+  EXPECT_TRUE(t.seamless && t.manifold);
+  EXPECT_EQ(t.open_edges + t.duplicate_edges + t.non_manifold_vertices, 0);
+
+  std::swap(solid.faces[0][1], solid.faces[0][2]);
+  t = check_patch_topology(b.mesh, solid);
+  EXPECT_EQ(t.duplicate_edges, 3);
+  EXPECT_EQ(t.open_edges, 3);
+  EXPECT_EQ(t.non_manifold_vertices, 3);  // the turned face's corners; the fourth is fine
 }
 
 }  // namespace
