@@ -5,6 +5,7 @@
 #include "core/patch/build_text.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <exception>
@@ -130,9 +131,16 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
     group_of_face.insert(group_of_face.end(), builds[i].patch.faces.size(), static_cast<int>(i));
   }
   TextPatch patch = merge_patches(patches);
-  if (opt.check_self_intersections && !find_patch_parts_meeting(mesh, patch, group_of_face, opt.cancel).empty())
-    return together();
-  BuildReport merged = merge_reports(mesh, builds, patch, opt);
+  // Where the groups meet, and the merged patch's topology: two checks of the same patch,
+  // side by side.
+  std::vector<PatchIntersection> meeting;
+  BuildReport merged;
+  tbb::parallel_invoke(
+      [&] {
+        if (opt.check_self_intersections) meeting = find_patch_parts_meeting(mesh, patch, group_of_face, opt.cancel);
+      },
+      [&] { merged = merge_reports(mesh, builds, patch, opt); });
+  if (!meeting.empty()) return together();
   if (opt.check_self_intersections && !merged.valid_solid) return together();
   if (text_part) {  // left untouched, as build_text_together leaves it, when no group made one
     std::vector<const TextPatch*> parts;
