@@ -8,7 +8,6 @@
 #include <numeric>
 #include <set>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "core/base/edge_key.h"
 #include "core/base/errors.h"
@@ -126,16 +125,23 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     return it == pieces.end() ? 0 : it->second;
   };
   auto jump = [&](int a, int b) { return count(a, b) - count(b, a); };
-  auto tagged = [&](int a, int b) { return count(a, b) + count(b, a) > 0; };
   double bound = 0;
   for (double L : length) bound += L * L / (4 * M_PI);
   bound *= opt.outside_area_factor;
 
-  std::unordered_set<int> touched(ov.touched_faces.begin(), ov.touched_faces.end());
-  auto node_of_base = [&](int v) {
-    auto it = ov.vertex_of_base.find(v);
-    return it == ov.vertex_of_base.end() ? -1 : it->second;
-  };
+  // Sorted arrays rather than hash sets: the flood fill below asks about every edge of every
+  // face it visits, and most answers are no.
+  auto touched = [&](int f) { return std::binary_search(ov.touched_faces.begin(), ov.touched_faces.end(), f); };
+  // Base edges (by their base vertices) that carry a contour piece: its ends are overlay
+  // vertices on base vertices.
+  std::vector<uint64_t> tagged_base_edges;
+  for (const auto& s : ov.segments) {
+    const CutVertex& ca = ov.vertices[s.a];
+    const CutVertex& cb = ov.vertices[s.b];
+    if (ca.kind == CutVertexKind::Vertex && cb.kind == CutVertexKind::Vertex)
+      tagged_base_edges.push_back(undirected_edge_key(ca.base_vertex, cb.base_vertex));
+  }
+  std::sort(tagged_base_edges.begin(), tagged_base_edges.end());
 
   // Overlay triangle adjacency by directed edge.
   const int T = static_cast<int>(ov.triangles.size());
@@ -149,9 +155,8 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   std::vector<uint8_t> region_outside;
   std::unordered_map<int, int> region_of;  // untouched base face -> region (before union)
   auto base_tagged = [&](OpenMesh::HalfedgeHandle h) {
-    int a = node_of_base(mesh.from_vertex_handle(h).idx());
-    int b = node_of_base(mesh.to_vertex_handle(h).idx());
-    return a >= 0 && b >= 0 && tagged(a, b);
+    const uint64_t key = undirected_edge_key(mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx());
+    return std::binary_search(tagged_base_edges.begin(), tagged_base_edges.end(), key);
   };
   auto explore = [&](int seed) {
     if (region_of.count(seed)) return;
@@ -171,7 +176,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
       }
       for (auto h : mesh.fh_range(FaceHandle(g))) {
         auto n = mesh.face_handle(mesh.opposite_halfedge_handle(h));
-        if (!n.is_valid() || touched.count(n.idx()) || base_tagged(h)) continue;
+        if (!n.is_valid() || touched(n.idx()) || base_tagged(h)) continue;
         auto it = region_of.find(n.idx());
         if (it != region_of.end()) {
           if (uf.find(it->second) != uf.find(r)) uf.unite(it->second, r);
@@ -208,7 +213,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
       auto h = mesh.find_halfedge(VertexHandle(cv.base_vertex), VertexHandle(cu.base_vertex));
       if (!h.is_valid() || !mesh.face_handle(h).is_valid()) continue;
       int g = mesh.face_handle(h).idx();
-      if (touched.count(g)) continue;
+      if (touched(g)) continue;
       explore(g);
       links.push_back({i, -1 - g, jump(u, v), contour_at(u, v)});
     }
@@ -223,7 +228,7 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     auto h = mesh.find_halfedge(VertexHandle(ca.base_vertex), VertexHandle(cb.base_vertex));
     if (!h.is_valid()) continue;
     auto fl = mesh.face_handle(h), fr = mesh.face_handle(mesh.opposite_halfedge_handle(h));
-    if (!fl.is_valid() || !fr.is_valid() || touched.count(fl.idx()) || touched.count(fr.idx())) continue;
+    if (!fl.is_valid() || !fr.is_valid() || touched(fl.idx()) || touched(fr.idx())) continue;
     explore(fl.idx());
     explore(fr.idx());
     links.push_back({-1 - fl.idx(), -1 - fr.idx(), jump(s.a, s.b), contour_at(s.a, s.b)});
