@@ -259,8 +259,20 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
   for (const Box& b : context) context_ptr.push_back(&b);
   for (const Box& b : tested) tested_ptr.push_back(&b);
 
-  find_pairs(tested_ptr, soup, cancel, split_depth(), out);
-  if (!context_ptr.empty() && !tested_ptr.empty()) {
+  const bool together = !context_ptr.empty() && tested_ptr.size() + context_ptr.size() < kSplitAt;
+  if (together) {
+    // A patch and its context: one search of all their boxes, which costs less than one of
+    // the tested boxes and another of them against the context; context pairs are passed over.
+    tested_ptr.insert(tested_ptr.end(), context_ptr.begin(), context_ptr.end());
+    size_t candidates = 0;
+    const auto one_tested = [first_tested](int, int b) { return b >= first_tested; };
+    CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(),
+                                  collect_into(soup, cancel, out, candidates, one_tested),
+                                  cutoff_for(tested_ptr.size()));
+  } else {
+    find_pairs(tested_ptr, soup, cancel, split_depth(), out);
+  }
+  if (!together && !context_ptr.empty() && !tested_ptr.empty()) {
     size_t candidates = 0;
     CGAL::box_intersection_d(tested_ptr.begin(), tested_ptr.end(), context_ptr.begin(),
                              context_ptr.end(), collect_into(soup, cancel, out, candidates),
