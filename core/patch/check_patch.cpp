@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "core/base/edge_key.h"
 #include "core/base/errors.h"
@@ -23,11 +22,18 @@ struct PatchSoup {
   const TextPatch& patch;
   std::vector<Vec3> positions;
   std::vector<std::array<int, 3>> triangles;
-  std::unordered_map<int, int> local;  // patch vertex -> soup vertex
+  std::unordered_map<int, int> local;  // base vertex -> soup vertex
+  std::vector<int> fresh_local;        // new patch vertex (v - base_vertex_count) -> soup vertex
   int index(int v) {
+    const int nb = patch.base_vertex_count;
+    if (v >= nb) {
+      if (fresh_local.empty()) fresh_local.assign(patch.vertices.size(), -1);
+      int& at = fresh_local[v - nb];
+      if (at < 0) at = static_cast<int>(positions.size()), positions.push_back(patch.vertices[v - nb]);
+      return at;
+    }
     auto [it, fresh] = local.emplace(v, static_cast<int>(positions.size()));
-    if (fresh)
-      positions.push_back(v < patch.base_vertex_count ? point(base, v) : patch.vertices[v - patch.base_vertex_count]);
+    if (fresh) positions.push_back(point(base, v));
     return it->second;
   }
   void add(const std::array<int, 3>& t) { triangles.push_back({index(t[0]), index(t[1]), index(t[2])}); }
@@ -233,20 +239,23 @@ double patch_volume_change(const Mesh& base, const TextPatch& patch) {
 std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const TextPatch& patch,
                                                         const SurfaceQuery* query) {
   const int nb = patch.base_vertex_count;
-  PatchSoup soup{base, patch, {}, {}, {}};
+  PatchSoup soup{base, patch, {}, {}, {}, {}};
   std::vector<int> base_face_of;  // per context triangle: its base face
   if (!patch.text_only) {
     // Kept base faces near the patch: those whose box meets the box of a glyph's faces (one
     // box per glyph keeps a long curved line from pulling in the whole mesh). A box search
     // rather than a walk over the surface: a deep engraving can reach the far side of a thin
     // part, which no walk finds.
-    std::unordered_map<int, BBox> boxes;
+    std::vector<std::pair<int, BBox>> boxes;  // per glyph (-1: the surface around the text)
     for (size_t f = 0; f < patch.faces.size(); ++f) {
       const int g = f < patch.face_glyph.size() ? patch.face_glyph[f] : -1;
-      for (int v : patch.faces[f]) boxes[g].extend(v < nb ? point(base, v) : patch.vertices[v - nb]);
+      auto it = std::find_if(boxes.begin(), boxes.end(), [g](const auto& b) { return b.first == g; });
+      if (it == boxes.end()) it = boxes.insert(boxes.end(), {g, BBox{}});
+      for (int v : patch.faces[f]) it->second.extend(v < nb ? point(base, v) : patch.vertices[v - nb]);
     }
-    std::unordered_set<int> replaced(patch.replaced_faces.begin(), patch.replaced_faces.end());
-    std::unordered_set<int> near;
+    std::vector<int> replaced = patch.replaced_faces;
+    if (!std::is_sorted(replaced.begin(), replaced.end())) std::sort(replaced.begin(), replaced.end());
+    std::vector<int> near;
     std::vector<int> found;
     for (auto& [g, box] : boxes) {
       const double margin = 1e-9 * std::max(box.diagonal(), 1e-300);
@@ -264,11 +273,11 @@ std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const 
         }
       }
       for (int f : found)
-        if (!replaced.count(f)) near.insert(f);
+        if (!std::binary_search(replaced.begin(), replaced.end(), f)) near.push_back(f);
     }
-    std::vector<int> sorted(near.begin(), near.end());
-    std::sort(sorted.begin(), sorted.end());  // deterministic soup order
-    for (int f : sorted) {
+    std::sort(near.begin(), near.end());  // deterministic soup order
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (int f : near) {
       soup.add(face_corners(base, FaceHandle(f)));
       base_face_of.push_back(f);
     }
@@ -290,7 +299,7 @@ std::vector<PatchIntersection> find_patch_parts_meeting(const Mesh& base, const 
                                                         const std::vector<int>& part_of_face,
                                                         const std::atomic<bool>* cancel) {
   GEOTEXT_ASSERT(part_of_face.size() == patch.faces.size(), "find_patch_parts_meeting: one part per face");
-  PatchSoup soup{base, patch, {}, {}, {}};
+  PatchSoup soup{base, patch, {}, {}, {}, {}};
   for (const auto& t : patch.faces) soup.add(t);
   std::vector<PatchIntersection> out;
   for (auto [i, j] : find_intersections_across(soup.positions, soup.triangles, part_of_face, cancel))
