@@ -46,18 +46,24 @@ Soup make_soup(const std::vector<Vec3>& positions, const std::vector<std::array<
   return soup;
 }
 
-// Wedges at v, from v-a1 to v-a2 and from v-b1 to v-b2, each narrower than a half-turn, in a
-// plane whose 2D orientation of (v, p, q) is `turn(p, q)`: they overlap beyond v exactly when
-// one holds a side of the other (arcs shorter than half a circle overlap exactly when one
-// holds an end of the other).
-template <class Turn>
-bool wedges_overlap(const Turn& turn, const Point& a1, const Point& a2, const Point& b1,
-                    const Point& b2) {
-  auto inside = [&turn](const Point& p, const Point& q, const Point& d) {
-    const auto whole = turn(p, q), from_p = turn(p, d), to_q = turn(d, q);
-    return (from_p == whole || from_p == CGAL::COLLINEAR) && (to_q == whole || to_q == CGAL::COLLINEAR);
+// Wedges at v, from v-a1 to v-a2 and from v-b1 to v-b2, each narrower than a half-turn, given
+// the orientations in their plane of (v, a1, a2), (v, b1, b2), (v, a1, b1), (v, b1, a2),
+// (v, a1, b2) and (v, b2, a2): they overlap beyond v exactly when one holds a side of the
+// other (arcs shorter than half a circle overlap exactly when one holds an end of the other).
+// Those six are all it needs: an orientation changes sign with the order of its last two points.
+bool wedges_overlap(CGAL::Orientation a1_a2, CGAL::Orientation b1_b2, CGAL::Orientation a1_b1,
+                    CGAL::Orientation b1_a2, CGAL::Orientation a1_b2, CGAL::Orientation b2_a2) {
+  // Side d of the other wedge inside the wedge from p to q.
+  auto inside = [](CGAL::Orientation p_q, CGAL::Orientation p_d, CGAL::Orientation d_q) {
+    return (p_d == p_q || p_d == CGAL::COLLINEAR) && (d_q == p_q || d_q == CGAL::COLLINEAR);
   };
-  return inside(a1, a2, b1) || inside(a1, a2, b2) || inside(b1, b2, a1) || inside(b1, b2, a2);
+  return inside(a1_a2, a1_b1, b1_a2) || inside(a1_a2, a1_b2, b2_a2) || inside(b1_b2, -a1_b1, a1_b2) ||
+         inside(b1_b2, b1_a2, -b2_a2);
+}
+// The same with `turn(p, q)` the orientation of (v, p, q).
+template <class Turn, class P>
+bool wedges_overlap(const Turn& turn, const P& a1, const P& a2, const P& b1, const P& b2) {
+  return wedges_overlap(turn(a1, a2), turn(b1, b2), turn(a1, b1), turn(b1, a2), turn(a1, b2), turn(b2, a2));
 }
 
 // The points as seen along the axis in which the triangle (p, q, r) is widest: dropping that
@@ -90,18 +96,12 @@ struct Projection {
 bool apart_in_projection_at_corner(const Point& v, const Point& a1, const Point& a2,
                                    const Point& b1, const Point& b2) {
   const Projection pr(v, a1, a2);
+  // Each point projected once, each orientation computed once.
   const K::Point_2 pv = pr(v), pa1 = pr(a1), pa2 = pr(a2), pb1 = pr(b1), pb2 = pr(b2);
   auto turn = [&pv](const K::Point_2& p, const K::Point_2& q) { return CGAL::orientation(pv, p, q); };
-  const auto wa = turn(pa1, pa2), wb = turn(pb1, pb2);
-  if (wa == CGAL::COLLINEAR || wb == CGAL::COLLINEAR) return false;
-  // wedges_overlap on the six orientations it needs, each computed once (an orientation
-  // changes sign with the order of its last two points).
-  const auto a1_b1 = turn(pa1, pb1), b1_a2 = turn(pb1, pa2), a1_b2 = turn(pa1, pb2), b2_a2 = turn(pb2, pa2);
-  auto inside = [](CGAL::Orientation whole, CGAL::Orientation from_p, CGAL::Orientation to_q) {
-    return (from_p == whole || from_p == CGAL::COLLINEAR) && (to_q == whole || to_q == CGAL::COLLINEAR);
-  };
-  return !(inside(wa, a1_b1, b1_a2) || inside(wa, a1_b2, b2_a2) || inside(wb, -a1_b1, a1_b2) ||
-           inside(wb, b1_a2, -b2_a2));
+  const auto a1_a2 = turn(pa1, pa2), b1_b2 = turn(pb1, pb2);
+  if (a1_a2 == CGAL::COLLINEAR || b1_b2 == CGAL::COLLINEAR) return false;
+  return !wedges_overlap(a1_a2, b1_b2, turn(pa1, pb1), turn(pb1, pa2), turn(pa1, pb2), turn(pb2, pa2));
 }
 bool apart_in_projection_at_edge(const Point& p, const Point& q, const Point& r, const Point& s) {
   const Projection pr(p, q, r);
