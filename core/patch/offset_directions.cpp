@@ -153,8 +153,9 @@ std::vector<Vec3> smoothed_normals_at(const MeshGeometry& geom, const SmoothedNo
       for (int k = 0; k < 3; ++k) {
         const int g = geom.neighbor[f][k];
         if (g < 0) continue;
-        // A reached face's reached neighbours are known by index; anything else is looked up.
-        const int j = at.local >= 0 && field.adjacent[at.local][k] >= 0 ? field.adjacent[at.local][k] : local_of(g);
+        // A reached face's neighbours are known by index (-1: not reached); the neighbours of
+        // a face the diffusion never reached are looked up.
+        const int j = at.local >= 0 ? field.adjacent[at.local][k] : local_of(g);
         const Visit next{g, j};
         if (first_visit(next)) stack.push_back(next);
       }
