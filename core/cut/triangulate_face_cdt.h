@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/base/types.h"
@@ -31,7 +32,18 @@ struct FaceTriangulation {
 
 // Triangulates the region inside `boundary` so that every chord is a union of triangle
 // edges. Points must be distinct; an input point that CGAL merges with another (a bug in the
-// caller's snapping) throws AssertionError.
+// caller's snapping) throws AssertionError. Chords that meet only at shared ends (the
+// common case: an outline's polyline through the face) take the path without crossings,
+// the rest the one that inserts crossing points; both give the constrained Delaunay
+// triangulation of the same constraints.
 FaceTriangulation triangulate_face_cdt(const FaceTriangulationInput& in);
+
+// The two paths. Without crossings: nullopt when two chords or outline pieces meet other
+// than at a shared end (cross, overlap, or one runs through a point); otherwise every chord
+// is one subsegment, in input order. With crossings: CGAL's constraint hierarchy
+// (Constrained_triangulation_plus_2) splits chords where they cross, about three times the
+// cost per face.
+std::optional<FaceTriangulation> triangulate_face_without_crossings(const FaceTriangulationInput& in);
+FaceTriangulation triangulate_face_with_crossings(const FaceTriangulationInput& in);
 
 }  // namespace geotext
