@@ -10,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/base/edge_key.h"
+#include "core/base/edge_table.h"
 #include "core/base/errors.h"
 #include "core/base/union_find.h"
 
@@ -29,15 +30,14 @@ double face_area(const Mesh& mesh, int f) {
 
 // Needle tips of T_F, then pieces of T_F (connected across interior edges) thinner than
 // min_width on average, leave T_F (LabelOptions::min_piece_width), named in warnings.
-void drop_slivers(TextRegion& out, const std::unordered_map<uint64_t, int>& region_tri,
-                  const std::vector<const MappedContour*>& contours,
-                  const std::unordered_map<uint64_t, int>& contour_on, double min_width) {
+void drop_slivers(TextRegion& out, const EdgeTable& region_tri, const std::vector<const MappedContour*>& contours,
+                  const EdgeTable& contour_on, double min_width) {
   const int R = static_cast<int>(out.triangles.size());
   auto pos = [&](int v) { return out.vertices[v].position; };
   auto on_boundary = [&](int tri, int k) {  // edge k of a T_F triangle borders no T_F triangle
     const auto& t = out.triangles[tri];
-    auto it = region_tri.find(directed_edge_key(t[(k + 1) % 3], t[k]));
-    return it == region_tri.end() || !out.inside[it->second];
+    const int n = region_tri.find(t[(k + 1) % 3], t[k]);
+    return n < 0 || !out.inside[n];
   };
   // Spikes first: a triangle of T_F with two boundary edges that is thinner than min_width
   // (twice its area over its longest edge) is the end of a needle (an outline running out
@@ -58,8 +58,8 @@ void drop_slivers(TextRegion& out, const std::unordered_map<uint64_t, int>& regi
         if (!(longest > 0) || glm::length(glm::cross(p1 - p0, p2 - p0)) >= min_width * longest) continue;
         out.inside[i] = 0;
         ++spikes;
-        auto c = contour_on.find(undirected_edge_key(t[k], t[(k + 1) % 3]));
-        if (c != contour_on.end()) spiked_glyphs.insert(contours[c->second]->glyph);
+        const int c = contour_on.find(std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]));
+        if (c >= 0) spiked_glyphs.insert(contours[c]->glyph);
         changed = true;
         break;
       }
@@ -85,14 +85,13 @@ void drop_slivers(TextRegion& out, const std::unordered_map<uint64_t, int>& regi
       area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
       for (int k = 0; k < 3; ++k) {
         const int u = t[k], v = t[(k + 1) % 3];
-        auto it = region_tri.find(directed_edge_key(v, u));
-        if (it != region_tri.end() && out.inside[it->second]) {
-          if (!seen[it->second]) seen[it->second] = 1, piece.push_back(it->second);
+        const int n = region_tri.find(v, u);
+        if (n >= 0 && out.inside[n]) {
+          if (!seen[n]) seen[n] = 1, piece.push_back(n);
           continue;
         }
         perimeter += glm::length(pos(v) - pos(u));
-        auto c = contour_on.find(undirected_edge_key(u, v));
-        if (contour < 0 && c != contour_on.end()) contour = c->second;
+        if (contour < 0) contour = contour_on.find(std::min(u, v), std::max(u, v));
       }
     }
     if (!(perimeter > 0) || 2 * area / perimeter >= min_width) continue;
@@ -111,20 +110,21 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
                          const std::vector<const MappedContour*>& contours,
                          const LabelOptions& opt) {
   TextRegion out;
-  // Directed contour pieces, counted: jump(u -> v) = #(u -> v) - #(v -> u).
-  std::unordered_map<uint64_t, int> pieces;
-  std::unordered_map<uint64_t, int> contour_on;  // undirected edge -> a contour on it
+  // Directed contour pieces, counted: jump(u -> v) = #(u -> v) - #(v -> u). Edge tables
+  // over the overlay's vertices rather than hash maps (core/base/edge_table.h).
+  const int V = static_cast<int>(ov.vertices.size());
+  std::vector<EdgeValue> piece_entries, contour_entries;
+  piece_entries.reserve(ov.segments.size());
+  contour_entries.reserve(ov.segments.size());
   std::vector<double> length(ov.contour_count, 0.0);
   for (const auto& s : ov.segments) {
-    ++pieces[directed_edge_key(s.a, s.b)];
-    contour_on[undirected_edge_key(s.a, s.b)] = s.contour;
+    piece_entries.push_back({s.a, s.b, 0});
+    contour_entries.push_back({std::min(s.a, s.b), std::max(s.a, s.b), s.contour});
     length[s.contour] += glm::length(ov.vertices[s.a].position - ov.vertices[s.b].position);
   }
-  auto count = [&](int a, int b) {
-    auto it = pieces.find(directed_edge_key(a, b));
-    return it == pieces.end() ? 0 : it->second;
-  };
-  auto jump = [&](int a, int b) { return count(a, b) - count(b, a); };
+  const EdgeTable pieces(V, piece_entries);
+  const EdgeTable contour_on(V, contour_entries);  // undirected edge (lower vertex first) -> a contour on it
+  auto jump = [&](int a, int b) { return pieces.count(a, b) - pieces.count(b, a); };
   double bound = 0;
   for (double L : length) bound += L * L / (4 * M_PI);
   bound *= opt.outside_area_factor;
@@ -145,9 +145,11 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
 
   // Overlay triangle adjacency by directed edge.
   const int T = static_cast<int>(ov.triangles.size());
-  std::unordered_map<uint64_t, int> tri_of_edge;
+  std::vector<EdgeValue> tri_entries;
+  tri_entries.reserve(3 * T);
   for (int i = 0; i < T; ++i)
-    for (int k = 0; k < 3; ++k) tri_of_edge[directed_edge_key(ov.triangles[i].v[k], ov.triangles[i].v[(k + 1) % 3])] = i;
+    for (int k = 0; k < 3; ++k) tri_entries.push_back({ov.triangles[i].v[k], ov.triangles[i].v[(k + 1) % 3], i});
+  const EdgeTable tri_of_edge(V, tri_entries);
 
   // Regions of untouched faces, split at contour pieces; bounded exploration.
   UnionFind uf;
@@ -194,17 +196,14 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     int l, r, j;
     int contour;  // a contour on the shared edge, or -1
   };
-  auto contour_at = [&](int a, int b) {
-    auto it = contour_on.find(undirected_edge_key(a, b));
-    return it == contour_on.end() ? -1 : it->second;
-  };
+  auto contour_at = [&](int a, int b) { return contour_on.find(std::min(a, b), std::max(a, b)); };
   std::vector<Link> links;
   for (int i = 0; i < T; ++i) {
     for (int k = 0; k < 3; ++k) {
       int u = ov.triangles[i].v[k], v = ov.triangles[i].v[(k + 1) % 3];
-      auto it = tri_of_edge.find(directed_edge_key(v, u));
-      if (it != tri_of_edge.end()) {
-        if (it->second > i) links.push_back({i, it->second, jump(u, v), contour_at(u, v)});
+      const int across = tri_of_edge.find(v, u);
+      if (across >= 0) {
+        if (across > i) links.push_back({i, across, jump(u, v), contour_at(u, v)});
         continue;
       }
       const CutVertex& cu = ov.vertices[u];
@@ -377,22 +376,20 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   out.inside.resize(R);
   for (int i = 0; i < R; ++i) out.inside[i] = out.winding[i] != 0;
 
-  std::unordered_map<uint64_t, int> region_tri;
-  for (int i = 0; i < R; ++i)
-    for (int k = 0; k < 3; ++k) region_tri[directed_edge_key(out.triangles[i][k], out.triangles[i][(k + 1) % 3])] = i;
+  const EdgeTable region_tri = EdgeTable::of_triangles(static_cast<int>(out.vertices.size()), out.triangles);
   if (opt.min_piece_width > 0) drop_slivers(out, region_tri, contours, contour_on, opt.min_piece_width);
   for (int i = 0; i < R; ++i) out.text_triangle_count += out.inside[i];
 
   // Boundary of T_F and V_pair.
   std::vector<int> comp_contour(R, -1);
-  std::set<int> vpair;
+  std::vector<int> vpair;
   for (int i = 0; i < R; ++i) {
     if (!out.inside[i]) continue;
     for (int k = 0; k < 3; ++k) {
       int u = out.triangles[i][k], v = out.triangles[i][(k + 1) % 3];
-      auto it = region_tri.find(directed_edge_key(v, u));
-      if (it != region_tri.end() && out.inside[it->second]) continue;
-      bool outer = it != region_tri.end();
+      const int across = region_tri.find(v, u);
+      if (across >= 0 && out.inside[across]) continue;
+      bool outer = across >= 0;
       if (!outer && out.vertices[u].kind == CutVertexKind::Vertex &&
           out.vertices[v].kind == CutVertexKind::Vertex) {
         auto h = mesh.find_halfedge(VertexHandle(out.vertices[v].base_vertex),
@@ -402,13 +399,15 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
       out.boundary_edges.push_back({u, v});
       out.boundary_triangle.push_back(i);
       out.boundary_has_outer.push_back(outer);
-      vpair.insert(u);
-      vpair.insert(v);
-      auto c = contour_on.find(undirected_edge_key(u, v));
-      if (c != contour_on.end()) comp_contour[i] = c->second;
+      vpair.push_back(u);
+      vpair.push_back(v);
+      const int c = contour_on.find(std::min(u, v), std::max(u, v));
+      if (c >= 0) comp_contour[i] = c;
     }
   }
-  out.boundary_vertices.assign(vpair.begin(), vpair.end());
+  std::sort(vpair.begin(), vpair.end());
+  vpair.erase(std::unique(vpair.begin(), vpair.end()), vpair.end());
+  out.boundary_vertices = std::move(vpair);
   // Spread a bounding contour over each connected piece of T_F (for glyph names, normals).
   out.contour_of_triangle.assign(R, -1);
   std::vector<uint8_t> seen(R, 0);
@@ -421,10 +420,10 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
       int i = comp[q];
       if (contour < 0) contour = comp_contour[i];
       for (int k = 0; k < 3; ++k) {
-        auto it = region_tri.find(directed_edge_key(out.triangles[i][(k + 1) % 3], out.triangles[i][k]));
-        if (it == region_tri.end() || !out.inside[it->second] || seen[it->second]) continue;
-        seen[it->second] = 1;
-        comp.push_back(it->second);
+        const int n = region_tri.find(out.triangles[i][(k + 1) % 3], out.triangles[i][k]);
+        if (n < 0 || !out.inside[n] || seen[n]) continue;
+        seen[n] = 1;
+        comp.push_back(n);
       }
     }
     for (int i : comp) out.contour_of_triangle[i] = contour;

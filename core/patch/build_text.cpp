@@ -11,7 +11,7 @@
 #include <set>
 #include <unordered_map>
 
-#include "core/base/edge_key.h"
+#include "core/base/edge_table.h"
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
 #include "core/base/timing.h"
@@ -84,9 +84,7 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
   // Corners of T_F triangles joined across interior T_F edges: each class is one fan of
   // faces around a vertex, and gets its own offset copy (so letters touching at a single
   // vertex stay manifold).
-  std::unordered_map<uint64_t, int> tri_of_edge;
-  for (int i = 0; i < R; ++i)
-    for (int k = 0; k < 3; ++k) tri_of_edge[directed_edge_key(region.triangles[i][k], region.triangles[i][(k + 1) % 3])] = i;
+  const EdgeTable tri_of_edge = EdgeTable::of_triangles(static_cast<int>(region.vertices.size()), region.triangles);
   UnionFind fans(3 * R), pieces(R);
   auto corner = [&](int tri, int vert) {
     const auto& t = region.triangles[tri];
@@ -96,9 +94,8 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
     if (!region.inside[i]) continue;
     for (int k = 0; k < 3; ++k) {
       int u = region.triangles[i][k], v = region.triangles[i][(k + 1) % 3];
-      auto it = tri_of_edge.find(directed_edge_key(v, u));
-      if (it == tri_of_edge.end() || !region.inside[it->second]) continue;
-      int j = it->second;
+      const int j = tri_of_edge.find(v, u);
+      if (j < 0 || !region.inside[j]) continue;
       fans.unite(corner(i, u), corner(j, u));
       fans.unite(corner(i, v), corner(j, v));
       pieces.unite(i, j);
@@ -114,20 +111,21 @@ Prepared prepare(const Mesh& mesh, const MeshGeometry& geom, const TextRegion& r
     if (region.inside[i] && c >= 0) p.glyph[i] = contours[c]->glyph;
   }
   // Pinches: region vertices whose T_F corners fall in more than one fan.
-  std::unordered_map<int, std::vector<int>> fans_at;  // region vertex -> its fan classes
+  std::vector<int> first_fan(region.vertices.size(), -1);  // region vertex -> a fan class at it
+  std::vector<uint8_t> pinched(region.vertices.size(), 0);  // ... and whether it has another
   for (int i = 0; i < R; ++i) {
     if (!region.inside[i]) continue;
     for (int k = 0; k < 3; ++k) {
-      auto& list = fans_at[region.triangles[i][k]];
-      const int c = p.fan[3 * i + k];
-      if (std::find(list.begin(), list.end(), c) == list.end()) list.push_back(c);
+      const int v = region.triangles[i][k], c = p.fan[3 * i + k];
+      if (first_fan[v] < 0) first_fan[v] = c;
+      else if (first_fan[v] != c) pinched[v] = 1;
     }
   }
   std::unordered_map<int, std::pair<Vec3, int>> fan_centroid;  // fan class -> (sum, count)
   for (int i = 0; i < R; ++i) {
     if (!region.inside[i]) continue;
     for (int k = 0; k < 3; ++k) {
-      if (fans_at[region.triangles[i][k]].size() < 2) continue;
+      if (!pinched[region.triangles[i][k]]) continue;
       const auto& t = region.triangles[i];
       auto& [sum, count] = fan_centroid[p.fan[3 * i + k]];
       sum += (region.vertices[t[0]].position + region.vertices[t[1]].position +
@@ -286,15 +284,14 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dir
   // same); on a text-only solid the side facing into the base (the bottom) takes the negated one.
   const double top_sign = text_only && d < 0 ? -1.0 : 1.0;
   const double low_sign = text_only && d > 0 ? -1.0 : 1.0;
-  std::unordered_map<int, int> fan_surface, fan_offset;
+  std::vector<int> fan_surface(3 * R, -1), fan_offset(3 * R, -1);  // per fan class
   auto pinch = [&](int fan) {
     auto it = p.pinch_step.find(fan);
     return it == p.pinch_step.end() ? Vec3(0.0) : it->second;
   };
   auto offset_index = [&](int tri, int k) {
     const int c = p.fan[3 * tri + k];
-    auto it = fan_offset.find(c);
-    if (it != fan_offset.end()) return it->second;
+    if (fan_offset[c] >= 0) return fan_offset[c];
     const int v = region.triangles[tri][k];
     const Directions& dir = *dirs[p.piece[tri]];
     const Vec3 n = dir.per_piece ? dir.at_piece.at(p.piece[tri]) : dir.at_vertex[v];
@@ -303,8 +300,7 @@ Built make_patch(const Mesh& mesh, const Prepared& p, const PieceDirections& dir
   auto surface_fan_index = [&](int tri, int k) {
     if (!text_only) return surface_index(region.triangles[tri][k]);
     const int c = p.fan[3 * tri + k];
-    auto it = fan_surface.find(c);
-    if (it != fan_surface.end()) return it->second;
+    if (fan_surface[c] >= 0) return fan_surface[c];
     const int v = region.triangles[tri][k];
     return fan_surface[c] = new_vertex(pos(v) + pinch(c), low_sign * p.surface[v], v);
   };
