@@ -11,6 +11,7 @@
 
 #include "core/base/edge_key.h"
 #include "core/base/edge_table.h"
+#include "core/base/index_map.h"
 #include "core/base/errors.h"
 #include "core/base/union_find.h"
 
@@ -155,17 +156,17 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   UnionFind uf;
   std::vector<double> region_area;
   std::vector<uint8_t> region_outside;
-  std::unordered_map<int, int> region_of;  // untouched base face -> region (before union)
+  IndexMap region_of;  // untouched base face -> region (before union)
   auto base_tagged = [&](OpenMesh::HalfedgeHandle h) {
     const uint64_t key = undirected_edge_key(mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx());
     return std::binary_search(tagged_base_edges.begin(), tagged_base_edges.end(), key);
   };
   auto explore = [&](int seed) {
-    if (region_of.count(seed)) return;
+    if (region_of.contains(seed)) return;
     int r = uf.make();
     region_area.push_back(0);
     region_outside.push_back(0);
-    region_of[seed] = r;
+    region_of.emplace(seed, r);
     std::deque<int> queue{seed};
     double area = 0;
     while (!queue.empty()) {
@@ -179,12 +180,11 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
       for (auto h : mesh.fh_range(FaceHandle(g))) {
         auto n = mesh.face_handle(mesh.opposite_halfedge_handle(h));
         if (!n.is_valid() || touched(n.idx()) || base_tagged(h)) continue;
-        auto it = region_of.find(n.idx());
-        if (it != region_of.end()) {
-          if (uf.find(it->second) != uf.find(r)) uf.unite(it->second, r);
+        const auto [at, fresh] = region_of.emplace(n.idx(), r);
+        if (!fresh) {
+          if (uf.find(*at) != uf.find(r)) uf.unite(*at, r);
           continue;
         }
-        region_of[n.idx()] = r;
         queue.push_back(n.idx());
       }
     }
@@ -239,7 +239,9 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   std::vector<int> root_of_node;
   auto graph_node = [&](int x) {
     if (x >= 0) return x;
-    int root = uf.find(region_of.at(-1 - x));
+    const int region = region_of.find(-1 - x);
+    GEOTEXT_ASSERT(region >= 0, "label_winding: a linked face was never explored");
+    int root = uf.find(region);
     auto [it, fresh] = node_of_root.emplace(root, T + static_cast<int>(root_of_node.size()));
     if (fresh) root_of_node.push_back(root);
     return it->second;
@@ -355,18 +357,18 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     out.winding.push_back(w[i]);
   }
   std::vector<int> enclosed;
-  for (const auto& [f, r] : region_of) {
+  region_of.for_each([&](int f, int r) {
     auto it = node_of_root.find(uf.find(r));
-    if (it == node_of_root.end() || w[it->second] == 0) continue;
-    if (node_outside[it->second]) continue;  // inconsistent: already reported
+    if (it == node_of_root.end() || w[it->second] == 0) return;
+    if (node_outside[it->second]) return;  // inconsistent: already reported
     enclosed.push_back(f);
-  }
+  });
   std::sort(enclosed.begin(), enclosed.end());
   for (int f : enclosed) {
     auto c = face_corners(mesh, FaceHandle(f));
     out.triangles.push_back({region_vertex(c[0]), region_vertex(c[1]), region_vertex(c[2])});
     out.source_face.push_back(f);
-    out.winding.push_back(w[node_of_root.at(uf.find(region_of.at(f)))]);
+    out.winding.push_back(w[node_of_root.at(uf.find(region_of.find(f)))]);
   }
   out.enclosed_base_faces = static_cast<int>(enclosed.size());
   out.replaced_faces = ov.touched_faces;

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "core/base/edge_key.h"
+#include "core/base/index_map.h"
 #include "core/base/errors.h"
 #include "core/patch/find_intersections.h"
 
@@ -22,7 +22,7 @@ struct PatchSoup {
   const TextPatch& patch;
   std::vector<Vec3> positions;
   std::vector<std::array<int, 3>> triangles;
-  std::unordered_map<int, int> local;  // base vertex -> soup vertex
+  IndexMap local;                      // base vertex -> soup vertex
   std::vector<int> fresh_local;        // new patch vertex (v - base_vertex_count) -> soup vertex
   int index(int v) {
     const int nb = patch.base_vertex_count;
@@ -32,9 +32,9 @@ struct PatchSoup {
       if (at < 0) at = static_cast<int>(positions.size()), positions.push_back(patch.vertices[v - nb]);
       return at;
     }
-    auto [it, fresh] = local.emplace(v, static_cast<int>(positions.size()));
+    const auto [at, fresh] = local.emplace(v, static_cast<int>(positions.size()));
     if (fresh) positions.push_back(point(base, v));
-    return it->second;
+    return *at;
   }
   void add(const std::array<int, 3>& t) { triangles.push_back({index(t[0]), index(t[1]), index(t[2])}); }
 };

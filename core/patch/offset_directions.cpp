@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
-#include <unordered_set>
 
 #include "core/geodesic/surface_query.h"
 
@@ -23,22 +22,22 @@ SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<
   // Faces within reach, by a Dijkstra over face adjacency from the text's faces.
   const double h = std::max(geom.mean_edge_length, 1e-300);
   const double reach = 2.0 * options.radius + 2.0 * geom.max_edge_length;
-  std::unordered_map<int, int> local;  // base face -> local index
+  IndexMap local(4 * faces.size());  // base face -> local index
   std::vector<int> face_of;
   std::vector<double> dist;
   using Entry = std::pair<double, int>;  // (distance, local index)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   auto reach_face = [&](int f, double d) {
-    auto [it, fresh] = local.emplace(f, static_cast<int>(face_of.size()));
+    auto [at, fresh] = local.emplace(f, static_cast<int>(face_of.size()));
     if (fresh) {
       face_of.push_back(f);
       dist.push_back(d);
-    } else if (d < dist[it->second]) {
-      dist[it->second] = d;
+    } else if (d < dist[*at]) {
+      dist[*at] = d;
     } else {
       return;
     }
-    queue.push({d, it->second});
+    queue.push({d, *at});
   };
   for (int f : faces) reach_face(f, 0.0);
   while (!queue.empty()) {
@@ -63,8 +62,7 @@ SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<
   for (int i = 0; i < n; ++i)
     for (int k = 0; k < 3; ++k) {
       const int g = geom.neighbor[face_of[i]][k];
-      auto it = g >= 0 ? local.find(g) : local.end();
-      adj[i][k] = it == local.end() ? -1 : it->second;
+      adj[i][k] = g >= 0 ? local.find(g) : -1;
     }
   std::vector<Vec3> w(n), next(n);
   for (int i = 0; i < n; ++i) w[i] = geom.face_area[face_of[i]] * geom.frames[face_of[i]].n;
@@ -102,10 +100,7 @@ std::vector<Vec3> smoothed_normals_at(const MeshGeometry& geom, const SmoothedNo
   };
   std::vector<Vec3> field_unit(field.normal.size());
   for (size_t i = 0; i < field.normal.size(); ++i) field_unit[i] = unit(field.normal[i]);
-  auto local_of = [&](int f) {
-    auto it = field.local.find(f);
-    return it == field.local.end() ? -1 : it->second;
-  };
+  auto local_of = [&](int f) { return field.local.find(f); };
   // A face of the walk: its base index and its index in the field (-1: not reached by it).
   struct Visit {
     int face, local;

@@ -9,9 +9,9 @@
 #pragma once
 
 #include <array>
-#include <unordered_map>
 #include <vector>
 
+#include "core/base/index_map.h"
 #include "core/geodesic/mesh_geometry.h"
 
 namespace geotext {
@@ -27,7 +27,7 @@ struct SmoothNormalsOptions {
 // base face to its index there, `adjacent` gives each reached face's neighbours across its
 // edges by that index (-1: no neighbour, or one not reached), in geom.neighbor's order.
 struct SmoothedNormals {
-  std::unordered_map<int, int> local;
+  IndexMap local;  // base face -> index into normal and adjacent
   std::vector<Vec3> normal;
   std::vector<std::array<int, 3>> adjacent;
 };

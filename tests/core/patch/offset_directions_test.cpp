@@ -121,9 +121,9 @@ TEST(SmoothedNormalsAt, AreTheKernelSumOverEveryFaceWithinIt) {
       const Vec3 q = bary.x * a + bary.y * b + bary.z * e;
       const double r2 = glm::dot(q - points[i], q - points[i]);
       if (r2 >= kernel * kernel) continue;
-      auto it = field.local.find(g);
-      if (it == field.local.end()) ++outside;
-      const Vec3 n = glm::normalize(it == field.local.end() ? geom.frames[g].n : field.normal[it->second]);
+      const int at = field.local.find(g);
+      if (at < 0) ++outside;
+      const Vec3 n = glm::normalize(at < 0 ? geom.frames[g].n : field.normal[at]);
       const double w = 1.0 - r2 / (kernel * kernel);
       sum += geom.face_area[g] * w * w * n;
     }
