@@ -3,11 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <set>
 #include <string>
 
 #include "core/base/errors.h"
+#include "core/base/index_map.h"
 #include "core/cut/triangulate_face_cdt.h"
 
 namespace geotext {
@@ -30,13 +29,38 @@ struct AlongEdge {
 };
 
 struct Builder {
+  Builder(const Mesh& m, CutOverlay& o, double snap_relative) : mesh(m), out(o), snap(snap_relative) {}
   const Mesh& mesh;
   CutOverlay& out;
   double snap;
-  std::unordered_map<int, std::vector<int>> edge_nodes;   // base edge -> overlay vertices on it
-  std::unordered_map<int, std::vector<int>> face_nodes;   // base face -> interior overlay vertices
-  std::map<int, std::vector<Chord>> chords;               // base face -> chords inside it
+  // The overlay vertices inside each base edge and each base face, in the order they were
+  // made: lists threaded through next_node from a head per edge or face (index maps, not a
+  // vector per key: a glyph group cuts a few hundred faces).
+  IndexMap edge_head, face_head;
+  std::vector<int> next_node;                  // per overlay vertex: the next on its edge or face
+  std::vector<std::pair<int, Chord>> chords;   // (base face, chord inside it), sorted by face before cutting
   std::vector<AlongEdge> along;
+  // Scratch reused from face to face.
+  std::vector<int> faces_a, faces_b, loop, interior, list, local_to_overlay;
+  std::vector<std::pair<int, Vec2>> chart;     // overlay vertex -> its place in the face's chart
+
+  // Appends the new overlay vertex `id` to the list starting at `head` (-1: empty).
+  void append(int& head, int id) {
+    if (next_node.size() <= static_cast<size_t>(id)) next_node.resize(id + 1, -1);
+    next_node[id] = -1;
+    if (head < 0) {
+      head = id;
+      return;
+    }
+    int last = head;
+    while (next_node[last] >= 0) last = next_node[last];
+    next_node[last] = id;
+  }
+  // The overlay vertices of the list starting at `head`, into `into` (cleared first).
+  void gather(int head, std::vector<int>& into) const {
+    into.clear();
+    for (int id = head; id >= 0; id = next_node[id]) into.push_back(id);
+  }
 
   double edge_length(int e) const {
     auto h = mesh.halfedge_handle(EdgeHandle(e), 0);
@@ -45,9 +69,9 @@ struct Builder {
   }
 
   int edge_node(int e, double t, double tol) {
-    auto& list = edge_nodes[e];
+    const int head = edge_head.find(e);
     double len = edge_length(e);
-    for (int id : list)
+    for (int id = head; id >= 0; id = next_node[id])
       if (std::abs(out.vertices[id].t - t) * len <= tol) return id;
     auto h = mesh.halfedge_handle(EdgeHandle(e), 0);
     Vec3 p0 = to_glm(mesh.point(mesh.from_vertex_handle(h)));
@@ -58,13 +82,13 @@ struct Builder {
     v.t = t;
     v.position = p0 + t * (p1 - p0);
     out.vertices.push_back(v);
-    list.push_back(static_cast<int>(out.vertices.size()) - 1);
-    return list.back();
+    const int id = static_cast<int>(out.vertices.size()) - 1;
+    append(*edge_head.emplace(e, -1).first, id);
+    return id;
   }
 
   int face_node(int f, Vec3 bary, const Vec3& pos, double tol) {
-    auto& list = face_nodes[f];
-    for (int id : list)
+    for (int id = face_head.find(f); id >= 0; id = next_node[id])
       if (glm::length(out.vertices[id].position - pos) <= tol) return id;
     CutVertex v;
     v.kind = CutVertexKind::Face;
@@ -72,8 +96,9 @@ struct Builder {
     v.bary = bary;
     v.position = pos;
     out.vertices.push_back(v);
-    list.push_back(static_cast<int>(out.vertices.size()) - 1);
-    return list.back();
+    const int id = static_cast<int>(out.vertices.size()) - 1;
+    append(*face_head.emplace(f, -1).first, id);
+    return id;
   }
 
   // Classifies one contour point (length-based snapping) and returns its overlay vertex.
@@ -135,9 +160,10 @@ struct Builder {
     return face_node(sp.face, b, pos, tol);
   }
 
-  std::vector<int> faces_of(int node) const {
+  // The base faces around overlay vertex `node`, sorted, into `fs`.
+  void faces_of(int node, std::vector<int>& fs) const {
     const CutVertex& v = out.vertices[node];
-    std::vector<int> fs;
+    fs.clear();
     if (v.kind == CutVertexKind::Vertex) {
       for (auto f : mesh.vf_range(VertexHandle(v.base_vertex))) fs.push_back(f.idx());
     } else if (v.kind == CutVertexKind::Edge) {
@@ -149,7 +175,6 @@ struct Builder {
       fs.push_back(v.face);
     }
     std::sort(fs.begin(), fs.end());
-    return fs;
   }
 
   // The base edge both overlay vertices lie on, or -1.
@@ -180,14 +205,16 @@ struct Builder {
       along.push_back({e, a, b, contour});
       return;
     }
-    auto fa = faces_of(a), fb = faces_of(b);
-    std::vector<int> common;
-    std::set_intersection(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(common));
-    if (common.empty())
+    faces_of(a, faces_a);
+    faces_of(b, faces_b);
+    // The first face both lie on.
+    auto ia = faces_a.begin(), ib = faces_b.begin();
+    while (ia != faces_a.end() && ib != faces_b.end() && *ia != *ib) (*ia < *ib ? ia : ib)++;
+    if (ia == faces_a.end() || ib == faces_b.end())
       throw InputError("cutting: outline points " + std::to_string(index) + " and " +
                        std::to_string(index + 1) + " of glyph " + std::to_string(glyph) +
                        " share no face (the outline must cross every edge explicitly)");
-    chords[common.front()].push_back({a, b, contour});
+    chords.push_back({*ia, {a, b, contour}});
   }
 
   // Parameter of an overlay vertex along base edge e (0 at from_vertex(halfedge(e, 0))).
@@ -198,27 +225,23 @@ struct Builder {
     return mesh.from_vertex_handle(h).idx() == v.base_vertex ? 0.0 : 1.0;
   }
 
-  // Overlay vertices along base edge e, ordered from corner `from` to the other end.
-  std::vector<int> nodes_along(int e, int from) {
+  // Overlay vertices along base edge e, ordered from corner `from` to the other end, into
+  // `nodes` (cleared first).
+  void nodes_along(int e, int from, std::vector<int>& nodes) {
     auto h = mesh.halfedge_handle(EdgeHandle(e), 0);
     int v0 = mesh.from_vertex_handle(h).idx(), v1 = mesh.to_vertex_handle(h).idx();
-    std::vector<int> list;
-    list.push_back(overlay_vertex_of_base(out, mesh, v0));
-    auto it = edge_nodes.find(e);
-    if (it != edge_nodes.end()) {
-      std::vector<int> mid = it->second;
-      std::sort(mid.begin(), mid.end(),
-                [&](int x, int y) { return out.vertices[x].t < out.vertices[y].t; });
-      list.insert(list.end(), mid.begin(), mid.end());
-    }
-    list.push_back(overlay_vertex_of_base(out, mesh, v1));
-    if (from != v0) std::reverse(list.begin(), list.end());
-    return list;
+    nodes.clear();
+    nodes.push_back(overlay_vertex_of_base(out, mesh, v0));
+    for (int id = edge_head.find(e); id >= 0; id = next_node[id]) nodes.push_back(id);
+    std::sort(nodes.begin() + 1, nodes.end(),
+              [&](int x, int y) { return out.vertices[x].t < out.vertices[y].t; });
+    nodes.push_back(overlay_vertex_of_base(out, mesh, v1));
+    if (from != v0) std::reverse(nodes.begin(), nodes.end());
   }
 
   void split_along_edges() {
     for (const auto& p : along) {
-      auto list = nodes_along(p.edge, -1);  // from v1 reversed is irrelevant: search both ends
+      nodes_along(p.edge, -1, list);  // from v1 reversed is irrelevant: search both ends
       auto ia = std::find(list.begin(), list.end(), p.a) - list.begin();
       auto ib = std::find(list.begin(), list.end(), p.b) - list.begin();
       GEOTEXT_ASSERT(ia < static_cast<long>(list.size()) && ib < static_cast<long>(list.size()),
@@ -268,12 +291,11 @@ void Builder::cut_face(int f) {
   }
 
   // The outline of the face: corners and the vertices on its edges, CCW.
-  std::vector<int> loop;
-  std::vector<Vec2> loop2;
-  std::unordered_map<int, Vec2> chart;
+  loop.clear();
+  chart.clear();
   for (int slot = 0; slot < 3; ++slot) {
     HalfedgeHandle h = face_edge_halfedge(mesh, fh, slot);
-    auto list = nodes_along(mesh.edge_handle(h).idx(), c[slot]);
+    nodes_along(mesh.edge_handle(h).idx(), c[slot], list);
     int e = mesh.edge_handle(h).idx();
     for (size_t i = 0; i + 1 < list.size(); ++i) {
       double t = t_on_edge(list[i], e);
@@ -281,17 +303,25 @@ void Builder::cut_face(int f) {
       Vec2 q = Q[slot] + s * (Q[(slot + 1) % 3] - Q[slot]);
       if (i == 0) q = Q[slot];
       loop.push_back(list[i]);
-      chart[list[i]] = q;
+      chart.push_back({list[i], q});
     }
   }
-  auto fit = face_nodes.find(f);
-  std::vector<int> interior = fit == face_nodes.end() ? std::vector<int>{} : fit->second;
+  gather(face_head.find(f), interior);
   for (int id : interior) {
     const Vec3& b = out.vertices[id].bary;
-    chart[id] = b.x * Q[0] + b.y * Q[1] + b.z * Q[2];
+    chart.push_back({id, b.x * Q[0] + b.y * Q[1] + b.z * Q[2]});
   }
-  auto cit = chords.find(f);
-  std::vector<Chord> cs = cit == chords.end() ? std::vector<Chord>{} : cit->second;
+  // A dozen entries at most: a scan beats a map.
+  auto chart_at = [&](int id) {
+    for (const auto& [v, q] : chart)
+      if (v == id) return q;
+    GEOTEXT_ASSERT(false, "embed_contours: a chord ends off the face");
+    return Vec2(0.0);
+  };
+  const auto first_chord = std::lower_bound(chords.begin(), chords.end(), f,
+                                            [](const std::pair<int, Chord>& x, int face) { return x.first < face; });
+  std::vector<Chord> cs;
+  for (auto it = first_chord; it != chords.end() && it->first == f; ++it) cs.push_back(it->second);
 
   auto emit = [&](int a, int b, int d) { out.triangles.push_back({{a, b, d}, f}); };
 
@@ -317,7 +347,7 @@ void Builder::cut_face(int f) {
           emit(poly[0], poly[1], poly[2]);
         } else {
           GEOTEXT_ASSERT(poly.size() == 4, "embed_contours: fast path expects a quad");
-          auto q = [&](int i) { return chart[poly[i]]; };
+          auto q = [&](int i) { return chart_at(poly[i]); };
           double d02 = std::min(min_angle(q(0), q(1), q(2)), min_angle(q(0), q(2), q(3)));
           double d13 = std::min(min_angle(q(0), q(1), q(3)), min_angle(q(1), q(2), q(3)));
           if (d02 >= d13) {
@@ -337,15 +367,13 @@ void Builder::cut_face(int f) {
 
   // General case: constrained Delaunay triangulation in the face's chart.
   FaceTriangulationInput in;
-  std::vector<int> local_to_overlay;
-  std::unordered_map<int, int> local;
+  local_to_overlay.clear();
   auto add = [&](int id) {
-    auto [it, fresh] = local.emplace(id, static_cast<int>(in.points.size()));
-    if (fresh) {
-      in.points.push_back(chart.at(id));
-      local_to_overlay.push_back(id);
-    }
-    return it->second;
+    const auto it = std::find(local_to_overlay.begin(), local_to_overlay.end(), id);
+    if (it != local_to_overlay.end()) return static_cast<int>(it - local_to_overlay.begin());
+    in.points.push_back(chart_at(id));
+    local_to_overlay.push_back(id);
+    return static_cast<int>(local_to_overlay.size()) - 1;
   };
   for (int id : loop) in.boundary.push_back(add(id));
   for (int id : interior) add(id);
@@ -400,7 +428,7 @@ CutOverlay embed_contours(const Mesh& mesh, const std::vector<const MappedContou
                           const CutOptions& opt) {
   CutOverlay out;
   out.contour_count = static_cast<int>(contours.size());
-  Builder b{mesh, out, opt.snap_relative, {}, {}, {}, {}};
+  Builder b(mesh, out, opt.snap_relative);
   for (size_t k = 0; k < contours.size(); ++k) {
     const auto& pts = contours[k]->path.points;
     if (pts.size() < 3)
@@ -412,19 +440,23 @@ CutOverlay embed_contours(const Mesh& mesh, const std::vector<const MappedContou
       b.add_piece(nodes[i], nodes[(i + 1) % nodes.size()], static_cast<int>(k),
                   contours[k]->glyph, i);
   }
-  std::set<int> touched;
-  for (const auto& [f, cs] : b.chords) touched.insert(f);
-  for (const auto& [f, ns] : b.face_nodes) touched.insert(f);
-  for (const auto& [e, ns] : b.edge_nodes) {
+  // Each face's chords in the order they were found.
+  std::stable_sort(b.chords.begin(), b.chords.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<int>& touched = out.touched_faces;
+  for (const auto& [f, chord] : b.chords) touched.push_back(f);
+  b.face_head.for_each([&](int f, int) { touched.push_back(f); });
+  b.edge_head.for_each([&](int e, int) {
     for (int i = 0; i < 2; ++i) {
       auto fh = mesh.face_handle(mesh.halfedge_handle(EdgeHandle(e), i));
-      if (fh.is_valid()) touched.insert(fh.idx());
+      if (fh.is_valid()) touched.push_back(fh.idx());
     }
-  }
+  });
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
   b.split_along_edges();
   for (int f : touched) b.cut_face(f);
-  out.touched_faces.assign(touched.begin(), touched.end());
-  out.stats.faces_cut = static_cast<int>(out.touched_faces.size());
+  out.stats.faces_cut = static_cast<int>(touched.size());
   return out;
 }
 
