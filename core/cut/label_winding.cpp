@@ -21,12 +21,6 @@ namespace {
 using OpenMesh::FaceHandle;
 using OpenMesh::VertexHandle;
 
-double face_area(const Mesh& mesh, int f) {
-  auto c = face_corners(mesh, FaceHandle(f));
-  return 0.5 * glm::length(glm::cross(point(mesh, c[1]) - point(mesh, c[0]),
-                                      point(mesh, c[2]) - point(mesh, c[0])));
-}
-
 }  // namespace
 
 // Needle tips of T_F, then pieces of T_F (connected across interior edges) thinner than
@@ -110,6 +104,13 @@ void drop_slivers(TextRegion& out, const EdgeTable& region_tri, const std::vecto
 TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
                          const std::vector<const MappedContour*>& contours,
                          const LabelOptions& opt) {
+  return label_winding(mesh, make_mesh_geometry(mesh), ov, contours, opt);
+}
+
+TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOverlay& ov,
+                         const std::vector<const MappedContour*>& contours, const LabelOptions& opt) {
+  GEOTEXT_ASSERT(geom.num_faces == static_cast<int>(mesh.n_faces()),
+                 "label_winding: the MeshGeometry was made from another mesh");
   TextRegion out;
   // Directed contour pieces, counted: jump(u -> v) = #(u -> v) - #(v -> u). Edge tables
   // over the overlay's vertices rather than hash maps (core/base/edge_table.h).
@@ -157,9 +158,8 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
   std::vector<double> region_area;
   std::vector<uint8_t> region_outside;
   IndexMap region_of;  // untouched base face -> region (before union)
-  auto base_tagged = [&](OpenMesh::HalfedgeHandle h) {
-    const uint64_t key = undirected_edge_key(mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx());
-    return std::binary_search(tagged_base_edges.begin(), tagged_base_edges.end(), key);
+  auto base_tagged = [&](int a, int b) {
+    return std::binary_search(tagged_base_edges.begin(), tagged_base_edges.end(), undirected_edge_key(a, b));
   };
   auto explore = [&](int seed) {
     if (region_of.contains(seed)) return;
@@ -172,20 +172,21 @@ TextRegion label_winding(const Mesh& mesh, const CutOverlay& ov,
     while (!queue.empty()) {
       int g = queue.front();
       queue.pop_front();
-      area += face_area(mesh, g);
+      area += geom.face_area[g];
       if (area > bound) {
         region_outside[r] = 1;
         break;
       }
-      for (auto h : mesh.fh_range(FaceHandle(g))) {
-        auto n = mesh.face_handle(mesh.opposite_halfedge_handle(h));
-        if (!n.is_valid() || touched(n.idx()) || base_tagged(h)) continue;
-        const auto [at, fresh] = region_of.emplace(n.idx(), r);
+      const auto& corner = geom.corners[g];
+      for (int k = 0; k < 3; ++k) {  // edge k runs from corner k to corner k + 1
+        const int n = geom.neighbor[g][k];
+        if (n < 0 || touched(n) || base_tagged(corner[k], corner[(k + 1) % 3])) continue;
+        const auto [at, fresh] = region_of.emplace(n, r);
         if (!fresh) {
           if (uf.find(*at) != uf.find(r)) uf.unite(*at, r);
           continue;
         }
-        queue.push_back(n.idx());
+        queue.push_back(n);
       }
     }
     region_area[r] = area;

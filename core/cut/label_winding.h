@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/cut/embed_contours.h"
+#include "core/geodesic/mesh_geometry.h"
 
 namespace geotext {
 
@@ -49,7 +50,11 @@ struct TextRegion {
   std::vector<std::string> warnings;          // human-readable, name the contour
 };
 
-// Labels the overlay. Never throws for inconsistent contours: the result says so.
+// Labels the overlay. Never throws for inconsistent contours: the result says so. The
+// flood over untouched faces walks `geom`'s flat arrays (areas, corners, neighbours) rather
+// than the mesh's halfedges; without it, one is built (O(mesh): for tests and one-off calls).
+TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOverlay& overlay,
+                         const std::vector<const MappedContour*>& contours, const LabelOptions& opt = {});
 TextRegion label_winding(const Mesh& mesh, const CutOverlay& overlay,
                          const std::vector<const MappedContour*>& contours,
                          const LabelOptions& opt = {});

@@ -613,7 +613,7 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
   t0 = Clock::now();
   LabelOptions label = opt.label;
   if (text) label.min_piece_width = std::max(label.min_piece_width, opt.min_piece_width_em * text->scale);
-  TextRegion region = label_winding(mesh, overlay, contours, label);
+  TextRegion region = label_winding(mesh, geom, overlay, contours, label);
   rep.ms_label = ms_since(t0);
   rep.winding_consistent = region.winding_consistent;
   rep.text_faces = region.text_triangle_count;
