@@ -67,23 +67,24 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   // the merged patch.
   PatchTopology out;
   const int nb = patch.base_vertex_count;
-  std::vector<int> replaced = patch.replaced_faces;
-  if (!std::is_sorted(replaced.begin(), replaced.end())) std::sort(replaced.begin(), replaced.end());
-  auto is_replaced = [&](int f) { return std::binary_search(replaced.begin(), replaced.end(), f); };
+  // Index maps for "replaced?" and "which patch vertex?": asked for every corner and every
+  // face around the patch's base vertices, they cost a probe where a binary search took ten.
+  IndexMap replaced(patch.replaced_faces.size());
+  for (int f : patch.replaced_faces) replaced.emplace(f, 0);
+  auto is_replaced = [&](int f) { return replaced.contains(f); };
   // Patch vertices numbered 0..n-1: its new vertices by index, then the base vertices its
-  // faces use, in order.
+  // faces use, in the order the faces first name them.
   const int fresh = static_cast<int>(patch.vertices.size());
+  IndexMap base_local;  // base vertex -> its place in base_used
   std::vector<int> base_used;
   for (const auto& t : patch.faces)
     for (int v : t)
-      if (v < nb) base_used.push_back(v);
-  std::sort(base_used.begin(), base_used.end());
-  base_used.erase(std::unique(base_used.begin(), base_used.end()), base_used.end());
+      if (v < nb && base_local.emplace(v, static_cast<int>(base_used.size())).second) base_used.push_back(v);
   const int n = fresh + static_cast<int>(base_used.size());
   auto local_of = [&](int v) {
     if (v >= nb) return v - nb;
-    auto it = std::lower_bound(base_used.begin(), base_used.end(), v);
-    return it != base_used.end() && *it == v ? fresh + static_cast<int>(it - base_used.begin()) : -1;
+    const int at = base_local.find(v);
+    return at >= 0 ? fresh + at : -1;
   };
   // Buckets by vertex (a counting sort, in face order): every directed edge of the patch
   // faces under the lower vertex of its edge, and every face corner (its wedge) under its own.
