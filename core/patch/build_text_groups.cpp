@@ -12,6 +12,7 @@
 #include <string>
 
 #include "core/base/errors.h"
+#include "core/base/index_map.h"
 #include "core/patch/check_patch.h"
 #include "core/patch/glyph_groups.h"
 #include "core/patch/merge_patches.h"
@@ -43,8 +44,31 @@ bool replace_apart(const std::vector<GroupBuild>& builds) {
   return std::adjacent_find(all.begin(), all.end()) == all.end();
 }
 
+// The base vertices two groups touch: corners of faces one replaces, or base vertices its
+// patch uses, claimed by another group too. An edge or vertex fan of the merged patch at no
+// such vertex has the same faces around it as in its own group's patch (another group's
+// faces, patch or replaced, all lie at vertices that group touches), so where every group's
+// patch was sound only the elements at these vertices need checking again.
+IndexMap touched_by_two(const Mesh& mesh, const std::vector<GroupBuild>& builds) {
+  IndexMap owner, shared;  // base vertex -> first group touching it; shared: the ones a second touches
+  for (size_t i = 0; i < builds.size(); ++i) {
+    const TextPatch& p = builds[i].patch;
+    auto claim = [&](int v) {
+      const auto [at, fresh] = owner.emplace(v, static_cast<int>(i));
+      if (!fresh && *at != static_cast<int>(i)) shared.emplace(v, 0);
+    };
+    for (int f : p.replaced_faces)
+      for (int v : face_corners(mesh, OpenMesh::FaceHandle(f))) claim(v);
+    for (const auto& t : p.faces)
+      for (int v : t)
+        if (v < p.base_vertex_count) claim(v);
+  }
+  return shared;
+}
+
 // The groups' reports as one: counts, areas and times add up, warnings follow group order;
-// the topology and volume are the merged patch's own.
+// the topology is the merged patch's own (checked again only where groups touch, when each
+// group's was sound), and so is the volume.
 BuildReport merge_reports(const Mesh& mesh, const std::vector<GroupBuild>& builds, const TextPatch& patch,
                           const BuildOptions& opt) {
   BuildReport r;
@@ -78,7 +102,10 @@ BuildReport merge_reports(const Mesh& mesh, const std::vector<GroupBuild>& build
     for (size_t i = 0; i < fields.size(); ++i) r.offset_field += (i ? ", " : "") + fields[i];
     r.offset_field += ")";
   }
-  const PatchTopology topo = check_patch_topology(mesh, patch);
+  bool groups_sound = true;
+  for (const GroupBuild& b : builds) groups_sound = groups_sound && b.report.seamless && b.report.manifold;
+  const PatchTopology topo = groups_sound ? check_patch_topology_at(mesh, patch, touched_by_two(mesh, builds))
+                                          : check_patch_topology(mesh, patch);
   r.seamless = topo.seamless;
   r.manifold = topo.manifold;
   r.valid_solid = opt.check_self_intersections && topo.seamless && topo.manifold;

@@ -61,7 +61,9 @@ std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh,
   return find_intersections(pos, tris, 0, cancel);
 }
 
-PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
+namespace {
+
+PatchTopology topology(const Mesh& base, const TextPatch& patch, const IndexMap* only) {
   // Counting sorts over the patch's own vertex numbering rather than hash maps or comparison
   // sorts: a patch has a few thousand faces, and this runs once per glyph group and once on
   // the merged patch.
@@ -72,12 +74,20 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   IndexMap replaced(patch.replaced_faces.size());
   for (int f : patch.replaced_faces) replaced.emplace(f, 0);
   auto is_replaced = [&](int f) { return replaced.contains(f); };
+  auto counted = [&](int v) { return v < nb && only->contains(v); };  // with `only`
+  // With `only`, the faces at its vertices: every edge and fan counted has all its faces
+  // among them.
+  std::vector<std::array<int, 3>> near;
+  if (only)
+    for (const auto& t : patch.faces)
+      if (counted(t[0]) || counted(t[1]) || counted(t[2])) near.push_back(t);
+  const std::vector<std::array<int, 3>>& faces = only ? near : patch.faces;
   // Patch vertices numbered 0..n-1: its new vertices by index, then the base vertices its
   // faces use, in the order the faces first name them.
   const int fresh = static_cast<int>(patch.vertices.size());
   IndexMap base_local;  // base vertex -> its place in base_used
   std::vector<int> base_used;
-  for (const auto& t : patch.faces)
+  for (const auto& t : faces)
     for (int v : t)
       if (v < nb && base_local.emplace(v, static_cast<int>(base_used.size())).second) base_used.push_back(v);
   const int n = fresh + static_cast<int>(base_used.size());
@@ -96,13 +106,13 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   struct Wedge {
     int v, a, b;  // the corner at v of a face (v, a, b), counter-clockwise
   };
-  const size_t corners = 3 * patch.faces.size();
+  const size_t corners = 3 * faces.size();
   std::vector<int> corner_local(corners);
   std::vector<int> edge_start(n + 1, 0), wedge_start(n + 1, 0);
-  for (size_t f = 0; f < patch.faces.size(); ++f)
-    for (int k = 0; k < 3; ++k) corner_local[3 * f + k] = local_of(patch.faces[f][k]);
-  for (size_t f = 0; f < patch.faces.size(); ++f) {
-    const auto& t = patch.faces[f];
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) corner_local[3 * f + k] = local_of(faces[f][k]);
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const auto& t = faces[f];
     for (int k = 0; k < 3; ++k) {
       const int a = t[k], b = t[(k + 1) % 3];
       ++edge_start[(a < b ? corner_local[3 * f + k] : corner_local[3 * f + (k + 1) % 3]) + 1];
@@ -115,8 +125,8 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   {
     std::vector<int> edge_fill(edge_start.begin(), edge_start.end() - 1);
     std::vector<int> wedge_fill(wedge_start.begin(), wedge_start.end() - 1);
-    for (size_t f = 0; f < patch.faces.size(); ++f) {
-      const auto& t = patch.faces[f];
+    for (size_t f = 0; f < faces.size(); ++f) {
+      const auto& t = faces[f];
       for (int k = 0; k < 3; ++k) {
         const int a = t[k], b = t[(k + 1) % 3];
         const int la = corner_local[3 * f + k], lb = corner_local[3 * f + (k + 1) % 3];
@@ -162,19 +172,26 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
     }
     for (int i : highs) {
       const int h = sides[i].other_local, hi = sides[i].other;
+      if (only && !counted(lo) && !counted(hi)) continue;
       if (ups[h] > 0) tally(lo, hi, ups[h], downs[h]);
       if (downs[h] > 0) tally(hi, lo, downs[h], ups[h]);
     }
   }
   // The border of the replaced region must be taken over by the patch, edge for edge.
   if (!patch.text_only) {
-    for (int f : patch.replaced_faces)
+    for (int f : patch.replaced_faces) {
+      if (only) {
+        const auto c = face_corners(base, FaceHandle(f));
+        if (!counted(c[0]) && !counted(c[1]) && !counted(c[2])) continue;
+      }
       for (auto h : base.fh_range(FaceHandle(f))) {
         auto g = base.face_handle(base.opposite_halfedge_handle(h));
         if (!g.is_valid() || is_replaced(g.idx())) continue;
         int a = base.from_vertex_handle(h).idx(), b = base.to_vertex_handle(h).idx();
+        if (only && !counted(a) && !counted(b)) continue;
         if (count_of(a, b) == 0) ++out.open_edges;
       }
+    }
   }
   // Vertex fans: the link of each patch vertex must be one chain or one cycle. A wedge
   // (v, a, b) is the link's edge a -> b: every a and every b at most once, and the walk along
@@ -184,6 +201,7 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   for (int lv = 0; lv < n; ++lv) {
     if (wedge_start[lv] == wedge_start[lv + 1]) continue;
     const int v = wedges[wedge_start[lv]].v;
+    if (only && !counted(v)) continue;
     around.assign(wedges.begin() + wedge_start[lv], wedges.begin() + wedge_start[lv + 1]);
     if (!patch.text_only && v < nb)
       for (auto f : base.vf_range(VertexHandle(v))) {
@@ -222,6 +240,14 @@ PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) {
   out.seamless = out.open_edges == 0 && out.duplicate_edges == 0;
   out.manifold = out.non_manifold_vertices == 0;
   return out;
+}
+
+}  // namespace
+
+PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch) { return topology(base, patch, nullptr); }
+
+PatchTopology check_patch_topology_at(const Mesh& base, const TextPatch& patch, const IndexMap& at) {
+  return topology(base, patch, &at);
 }
 
 double patch_volume_change(const Mesh& base, const TextPatch& patch) {

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/index_map.h"
 #include "core/patch/text_patch.h"
 #include "core/geodesic/surface_query.h"
 #include "core/mesh/mesh.h"
@@ -24,6 +25,11 @@ struct PatchTopology {
 // Topology of base-minus-replaced-plus-patch around the patch, in O(patch). With a closed,
 // manifold base, seamless && manifold means the output is closed, manifold and oriented.
 PatchTopology check_patch_topology(const Mesh& base, const TextPatch& patch);
+// The same, counting only the edges and vertex fans at the base vertices in `at` (and the
+// replaced region's border edges at them). Patches merged from parts that were each checked
+// whole need checking again only where two parts touch: elsewhere every edge and fan sees
+// the same faces as in its own part (core/patch/build_text_groups.cpp).
+PatchTopology check_patch_topology_at(const Mesh& base, const TextPatch& patch, const IndexMap& at);
 
 // Signed volume of the output minus that of the base (divergence theorem over the patch and
 // the replaced faces only); for a text-only patch, the solid's volume.

@@ -91,6 +91,10 @@ TEST(BuildTextGroups, OnAPlateTheGroupsGiveTheSolidOfTheWholeText) {
     EXPECT_EQ(g.faces.size(), w.faces.size());
     EXPECT_EQ(grouped.output_faces, whole.output_faces);
     EXPECT_TRUE(grouped.seamless && grouped.manifold);
+    // Rechecked only where the groups touch (they do: glyphs 1 and 2 share the cell column
+    // at x = 2), the merged patch reads as it does checked whole.
+    const PatchTopology full = check_patch_topology(t.mesh, g);
+    EXPECT_TRUE(full.seamless && full.manifold);
     EXPECT_TRUE(find_self_intersections(apply_patch(t.mesh, g)).empty());
   }
 }

@@ -3,7 +3,8 @@
 // left out opens its three sides; a face added twice doubles its edges and its corners' fans;
 // a triangle hanging from one corner opens its sides and gives that corner a second fan; a
 // text-only tetrahedron of new vertices is closed, and with one face turned over, each of that
-// face's edges runs one way twice and the other way never.
+// face's edges runs one way twice and the other way never; checked only at some vertices,
+// a defect counts only where it touches them.
 #include "core/patch/check_patch.h"
 
 #include <gtest/gtest.h>
@@ -94,6 +95,35 @@ TEST(CheckPatchTopology, ATetrahedronOfNewVerticesIsClosedUntilAFaceTurnsOver) {
   EXPECT_EQ(t.duplicate_edges, 3);
   EXPECT_EQ(t.open_edges, 3);
   EXPECT_EQ(t.non_manifold_vertices, 3);  // the turned face's corners; the fourth is fine
+}
+
+TEST(CheckPatchTopology, AtSomeVerticesOnlyTheDefectsThereCount) {
+  Box b;
+  TextPatch twice = b.patch();
+  twice.faces = {b.corners};  // three doubled edges, three doubled fans (see above)
+  const PatchTopology whole = check_patch_topology(b.mesh, twice);
+  IndexMap all, one, far;
+  for (int v : b.corners) all.emplace(v, 0);
+  one.emplace(b.corners[0], 0);
+  for (int v = 0; v < b.nb; ++v)
+    if (v != b.corners[0] && v != b.corners[1] && v != b.corners[2]) far.emplace(v, 0);
+  const PatchTopology at_all = check_patch_topology_at(b.mesh, twice, all);
+  EXPECT_EQ(at_all.duplicate_edges, whole.duplicate_edges);
+  EXPECT_EQ(at_all.open_edges, whole.open_edges);
+  EXPECT_EQ(at_all.non_manifold_vertices, whole.non_manifold_vertices);
+  // One corner: its two edges and its own fan.
+  const PatchTopology at_one = check_patch_topology_at(b.mesh, twice, one);
+  EXPECT_EQ(at_one.duplicate_edges, 2);
+  EXPECT_EQ(at_one.non_manifold_vertices, 1);
+  EXPECT_FALSE(at_one.seamless || at_one.manifold);
+  // Every other vertex: the defect is not there.
+  const PatchTopology at_far = check_patch_topology_at(b.mesh, twice, far);
+  EXPECT_TRUE(at_far.seamless && at_far.manifold);
+
+  TextPatch hole = b.patch();  // a missing face opens its sides, all at its corners
+  hole.replaced_faces = {b.face};
+  EXPECT_EQ(check_patch_topology_at(b.mesh, hole, one).open_edges, 2);
+  EXPECT_EQ(check_patch_topology_at(b.mesh, hole, far).open_edges, 0);
 }
 
 }  // namespace
