@@ -216,13 +216,23 @@ Directions make_directions(const Mesh& mesh, const MeshGeometry& geom, const Pre
   // wider than the diffusion's own deviation (radius / 2), so that on a CAD part a small
   // offset's field does not reach across a crease it never diffused over.
   const double kernel = std::min(3.0 * geom.mean_edge_length, 0.5 * so.radius);
-  std::vector<int> faces(region.vertices.size());
-  std::vector<Vec3> points(region.vertices.size());
+  // Read only where an offset uses it, at the corners of T_F triangles; the rest of the
+  // region keeps the surface normal.
+  std::vector<uint8_t> used(region.vertices.size(), 0);
+  for (size_t i = 0; i < region.triangles.size(); ++i)
+    if (region.inside[i])
+      for (int v : region.triangles[i]) used[v] = 1;
+  std::vector<int> read, faces;
+  std::vector<Vec3> points;
   for (size_t v = 0; v < region.vertices.size(); ++v) {
-    faces[v] = base_face_of(mesh, geom, region.vertices[v]);
-    points[v] = region.vertices[v].position;
+    if (!used[v]) continue;
+    read.push_back(static_cast<int>(v));
+    faces.push_back(base_face_of(mesh, geom, region.vertices[v]));
+    points.push_back(region.vertices[v].position);
   }
-  dir.at_vertex = smoothed_normals_at(geom, smooth, faces, points, kernel);
+  const std::vector<Vec3> smoothed = smoothed_normals_at(geom, smooth, faces, points, kernel);
+  dir.at_vertex = p.surface;
+  for (size_t i = 0; i < read.size(); ++i) dir.at_vertex[read[i]] = smoothed[i];
   // A radius larger than the part (a thin plate, a small box) averages normals from all its
   // sides and can point anywhere: an offset more than 60 degrees off the surface normal is
   // no emboss or engraving, so there the surface normal is kept.
