@@ -183,7 +183,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
         if (n < 0 || touched(n) || base_tagged(corner[k], corner[(k + 1) % 3])) continue;
         const auto [at, fresh] = region_of.emplace(n, r);
         if (!fresh) {
-          if (uf.find(*at) != uf.find(r)) uf.unite(*at, r);
+          if (*at != r && uf.find(*at) != uf.find(r)) uf.unite(*at, r);  // mostly r itself
           continue;
         }
         queue.push_back(n);
