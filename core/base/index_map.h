@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/base/errors.h"
+
 namespace geotext {
 
 class IndexMap {
@@ -54,6 +56,7 @@ class IndexMap {
   }
   // The slot holding `key`, or the empty one where it would go.
   std::size_t slot_of(int key) const {
+    GEOTEXT_ASSERT(key >= 0, "IndexMap: keys are indices, >= 0");  // -1 marks an empty slot
     // Fibonacci hashing: neighbouring indices land far apart.
     std::size_t i = static_cast<std::size_t>((static_cast<uint64_t>(static_cast<uint32_t>(key)) *
                                               0x9E3779B97F4A7C15ull) >> shift_);

@@ -25,6 +25,8 @@ TEST(IndexMap, EmplaceKeepsTheFirstValueAndFindAnswersMinusOneWhenAbsent) {
   m.emplace(0, 0);
   EXPECT_TRUE(m.contains(0));  // a zero value is an entry
   EXPECT_EQ(m.size(), 2u);
+  EXPECT_THROW(m.emplace(-1, 0), AssertionError);  // -1 would read as an empty slot
+  EXPECT_THROW(m.find(-3), AssertionError);
 }
 
 TEST(IndexMap, AgreesWithAMapThroughManyGrowths) {
