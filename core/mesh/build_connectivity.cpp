@@ -1,10 +1,21 @@
 #include "core/mesh/build_connectivity.h"
 
+#include "core/mesh/pair_edges.h"
+
 namespace geotext {
 
 // Face halfedge h = 3 f + s runs from corner s of face f to corner s + 1; its OpenMesh handle
 // is 2 e or 2 e + 1 of the edge e it belongs to.
 bool build_connectivity(Mesh& mesh, const std::vector<std::array<int, 3>>& triangles) {
+  const EdgePairs pairs = pair_edges(triangles, static_cast<int>(mesh.n_vertices()));
+  return build_connectivity(mesh, triangles, pairs);
+}
+
+bool build_connectivity(Mesh& mesh, const std::vector<std::array<int, 3>>& triangles,
+                        const EdgePairs& pairs) {
+  // An edge with three faces, or two running it the same way: add_face would refuse one.
+  if (pairs.overused_edges > 0 || pairs.disagreeing > 0) return false;
+  const std::vector<int>& twin = pairs.opposite;
   const int nv = static_cast<int>(mesh.n_vertices());
   const int nf = static_cast<int>(triangles.size());
   const int nh = 3 * nf;
@@ -14,72 +25,47 @@ bool build_connectivity(Mesh& mesh, const std::vector<std::array<int, 3>>& trian
   auto next = [](int h) { return h - h % 3 + (h % 3 + 1) % 3; };
   auto prev = [](int h) { return h - h % 3 + (h % 3 + 2) % 3; };
 
-  // Outgoing face halfedges per vertex and where each goes (counting sort: one pass, no
-  // comparisons; the searches below then read one vertex's short list, contiguous).
-  std::vector<int> first(nv + 1, 0);
-  for (int h = 0; h < nh; ++h) ++first[from(h) + 1];
-  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
-  std::vector<int> outgoing(nh), out_to(nh);
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (int h = 0; h < nh; ++h) {
-      const int k = fill[from(h)]++;
-      outgoing[k] = h;
-      out_to[k] = to(h);
-    }
-  }
-
-  // Opposites: h = a -> b pairs with the one halfedge b -> a; a second a -> b, or a second
-  // b -> a, is an edge add_face would refuse. Each pair is looked up once, from a < b.
-  std::vector<int> twin(nh, -1);
-  for (int a = 0; a < nv; ++a)
-    for (int k = first[a]; k < first[a + 1]; ++k) {
-      const int b = out_to[k];
-      for (int j = k + 1; j < first[a + 1]; ++j)
-        if (out_to[j] == b) return false;
-      if (b < a) continue;
-      const int h = outgoing[k];
-      for (int j = first[b]; j < first[b + 1]; ++j)
-        if (out_to[j] == a) {
-          if (twin[h] >= 0) return false;
-          twin[h] = outgoing[j];
-          twin[outgoing[j]] = h;
-        }
-    }
-
   // One fan per vertex: turning around it from face to face across paired edges reaches all
-  // of its faces. A fan with a border starts at the one halfedge out of the vertex that has
-  // no opposite and ends at the one into it; a second of either is a second fan.
-  std::vector<int> open_in(nv, -1), open_out(nv, -1);
-  for (int h = 0; h < nh; ++h)
-    if (twin[h] < 0) {
-      if (open_in[to(h)] >= 0 || open_out[from(h)] >= 0) return false;
-      open_in[to(h)] = h;
-      open_out[from(h)] = h;
-    }
-  for (int v = 0; v < nv; ++v) {
-    const int degree = first[v + 1] - first[v];
-    if (degree == 0) continue;
-    if ((open_in[v] >= 0) != (open_out[v] >= 0)) return false;
-    const int start = open_out[v] >= 0 ? open_out[v] : outgoing[first[v]];
-    int h = start, seen = 1;
-    // twin[prev(h)]: the halfedge out of v in the face across h's face's edge into v.
-    for (int around = twin[prev(h)]; around >= 0 && around != start && seen <= degree;
-         around = twin[prev(h)]) {
-      h = around;
-      ++seen;
-    }
-    if (seen != degree) return false;
-  }
-
+  // of its faces. Each vertex is turned around when the halfedges, taken in order, first
+  // leave it (so its faces are near the ones just read): one way until the turn closes or
+  // meets a border, then from the start the other way to the border's other end; every
+  // halfedge out of it is then marked, and an unmarked one found later is a second fan.
+  // Per vertex, side by side: its first outgoing halfedge and the border halfedge into it.
+  struct Corner {
+    int first_out = -1, open_in = -1;
+  };
+  std::vector<Corner> at(nv);
+  std::vector<char> turned(nh, 0);
   // Edges numbered by first use, as add_face creates them.
   std::vector<int> handle(nh, -1);
   int ne = 0;
   for (int h = 0; h < nh; ++h) {
-    if (handle[h] >= 0) continue;
-    handle[h] = 2 * ne;
-    if (twin[h] >= 0) handle[twin[h]] = 2 * ne + 1;
-    ++ne;
+    if (!turned[h]) {
+      Corner& c = at[from(h)];
+      if (c.first_out >= 0) return false;
+      c.first_out = h;
+      turned[h] = 1;
+      // twin[prev(g)]: the halfedge out of the vertex in the face across g's face's edge into
+      // it. With edges paired one to one this never revisits a halfedge before h.
+      int g = h;
+      for (int around = twin[prev(g)]; around != h; around = twin[prev(g)]) {
+        if (around < 0) {
+          c.open_in = prev(g);
+          for (g = h; twin[g] >= 0;) {
+            g = next(twin[g]);
+            turned[g] = 1;
+          }
+          break;
+        }
+        g = around;
+        turned[g] = 1;
+      }
+    }
+    if (handle[h] < 0) {
+      handle[h] = 2 * ne;
+      if (twin[h] >= 0) handle[twin[h]] = 2 * ne + 1;
+      ++ne;
+    }
   }
 
   using HH = OpenMesh::HalfedgeHandle;
@@ -94,14 +80,15 @@ bool build_connectivity(Mesh& mesh, const std::vector<std::array<int, 3>>& trian
       // face that has the open halfedge into a.
       const HH border(handle[h] ^ 1);
       mesh.set_vertex_handle(border, OpenMesh::VertexHandle(from(h)));
-      mesh.set_next_halfedge_handle(border, HH(handle[open_in[from(h)]] ^ 1));
+      mesh.set_next_halfedge_handle(border, HH(handle[at[from(h)].open_in] ^ 1));
     }
   }
   // add_face gives a face the halfedge into its first corner.
   for (int f = 0; f < nf; ++f) mesh.set_halfedge_handle(OpenMesh::FaceHandle(f), HH(handle[3 * f + 2]));
   for (int v = 0; v < nv; ++v) {
-    if (first[v + 1] == first[v]) continue;
-    const HH out = open_in[v] >= 0 ? HH(handle[open_in[v]] ^ 1) : HH(handle[outgoing[first[v]]]);
+    const Corner& c = at[v];
+    if (c.first_out < 0) continue;
+    const HH out = c.open_in >= 0 ? HH(handle[c.open_in] ^ 1) : HH(handle[c.first_out]);
     mesh.set_halfedge_handle(OpenMesh::VertexHandle(v), out);
   }
   return true;

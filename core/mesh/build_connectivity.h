@@ -1,7 +1,7 @@
 // A mesh's halfedges from its triangles in bulk. OpenMesh's add_face searches each new
 // face's halfedges one by one among the ones already there and re-links boundary gaps as it
 // goes: the largest cost of opening a model. A closed or bordered manifold needs none of
-// that: each halfedge's opposite is found once from a per-vertex list, and the arrays are
+// that: each halfedge's opposite is its side's pair (core/mesh/pair_edges.h), and the arrays are
 // filled directly (docs/ARCHITECTURE.md, "Loading").
 #pragma once
 
@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/mesh/mesh.h"
+#include "core/mesh/pair_edges.h"
 
 namespace geotext {
 
@@ -22,5 +23,8 @@ namespace geotext {
 // used twice, an edge with more than two faces, or a vertex whose faces form more than one
 // fan. The caller then adds the faces one by one.
 bool build_connectivity(Mesh& mesh, const std::vector<std::array<int, 3>>& triangles);
+// The same with the triangles' edge pairs already found (core/mesh/pair_edges.h).
+bool build_connectivity(Mesh& mesh, const std::vector<std::array<int, 3>>& triangles,
+                        const EdgePairs& pairs);
 
 }  // namespace geotext

@@ -8,6 +8,7 @@
 
 #include "core/base/errors.h"
 #include "core/mesh/build_connectivity.h"
+#include "core/mesh/pair_edges.h"
 #include "core/mesh/triangulate_polygon.h"
 
 namespace geotext {
@@ -47,56 +48,15 @@ void note(LoadReport& r, size_t& listed, std::string text) {
   if (listed++ < kMaxListedWarnings) r.warnings.push_back(std::move(text));
 }
 
-// Orients every edge-connected piece consistently (flipping the minority of its faces), by
-// breadth-first search across edges shared by exactly two triangles. Returns the number of
-// edges used by more than two triangles; `closed` says whether every edge has two faces.
-// Edges are grouped per lower vertex (a counting sort, then each vertex's few edges among
-// themselves): linear, and fast on meshes of millions of faces.
-int orient_consistently(std::vector<Tri>& tris, int vertex_count, int& flipped, bool& closed) {
-  const size_t nf = tris.size();
-  std::vector<int> first(vertex_count + 1, 0);
-  for (const Tri& t : tris)
-    for (int s = 0; s < 3; ++s) ++first[std::min(t[s], t[(s + 1) % 3]) + 1];
-  for (int v = 0; v < vertex_count; ++v) first[v + 1] += first[v];
-  std::vector<int> upper(3 * nf), slot(3 * nf);  // the edge's other vertex; 3 face + side
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (size_t f = 0; f < nf; ++f)
-      for (int s = 0; s < 3; ++s) {
-        const int a = tris[f][s], b = tris[f][(s + 1) % 3];
-        const int k = fill[std::min(a, b)]++;
-        upper[k] = std::max(a, b);
-        slot[k] = static_cast<int>(3 * f) + s;
-      }
-  }
-  std::vector<int> neighbour(3 * nf, -1);  // across edge slot s of face f, when manifold
-  int non_manifold = 0;
-  for (int v = 0; v < vertex_count; ++v)
-    for (int k = first[v]; k < first[v + 1]; ++k) {
-      if (upper[k] < 0) continue;  // already grouped
-      int uses = 1, other = -1;
-      for (int j = k + 1; j < first[v + 1]; ++j)
-        if (upper[j] == upper[k]) {
-          ++uses;
-          other = slot[j];
-          upper[j] = -1;
-        }
-      if (uses == 2) {
-        neighbour[slot[k]] = other / 3;
-        neighbour[other] = slot[k] / 3;
-      } else if (uses > 2) {
-        ++non_manifold;
-      }
-    }
-  // Does face g traverse the edge a->b in that direction (in its input orientation)?
-  auto runs = [&](int g, int a, int b) {
-    for (int s = 0; s < 3; ++s)
-      if (tris[g][s] == a && tris[g][(s + 1) % 3] == b) return true;
-    return false;
-  };
-  closed = std::find(neighbour.begin(), neighbour.end(), -1) == neighbour.end();
+// Orients every edge-connected piece consistently by a search across the edges shared
+// by exactly two triangles: swapped[f] for the faces to reverse, the minority of each piece.
+// Returns the number reversed.
+int orient_consistently(const EdgePairs& pairs, std::vector<char>& swapped) {
+  if (pairs.disagreeing == 0) return 0;  // consistent as given: every piece keeps its faces
+  const size_t nf = swapped.size();
   std::vector<int8_t> flip(nf, -1);  // -1 unvisited, 0 keep, 1 flip
   std::vector<int> queue, piece;
+  int flipped = 0;
   for (size_t seed = 0; seed < nf; ++seed) {
     if (flip[seed] >= 0) continue;
     flip[seed] = 0;
@@ -104,28 +64,27 @@ int orient_consistently(std::vector<Tri>& tris, int vertex_count, int& flipped, 
     piece.clear();
     int flips = 0;
     while (!queue.empty()) {
-      int f = queue.back();
+      const int f = queue.back();
       queue.pop_back();
       piece.push_back(f);
       for (int s = 0; s < 3; ++s) {
-        int g = neighbour[3 * f + s];
-        if (g < 0 || flip[g] >= 0) continue;
-        int a = tris[f][s], b = tris[f][(s + 1) % 3];
-        if (flip[f]) std::swap(a, b);  // the direction f runs it in after its own flip
-        // A consistent neighbour runs the shared edge the other way (b -> a).
-        flip[g] = runs(g, a, b) ? 1 : 0;
-        flips += flip[g];
-        queue.push_back(g);
+        const int o = pairs.opposite[3 * f + s];
+        if (o < 0 || flip[o / 3] >= 0) continue;
+        // Consistent neighbours run their shared edge opposite ways: one that runs it the
+        // same way as f (both as given) flips unless f does.
+        flip[o / 3] = static_cast<int8_t>(flip[f] != pairs.same_way[3 * f + s]);
+        flips += flip[o / 3];
+        queue.push_back(o / 3);
       }
     }
     const bool invert = 2 * flips > static_cast<int>(piece.size());
     for (int f : piece)
       if ((flip[f] == 1) != invert) {
-        std::swap(tris[f][1], tris[f][2]);
+        swapped[f] = 1;
         ++flipped;
       }
   }
-  return non_manifold;
+  return flipped;
 }
 
 // Mutes OpenMesh's console messages ("complex edge") while we add faces: refusals are
@@ -171,30 +130,41 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
   std::vector<int> remap(nv, -1);
   std::vector<Vec3> points;
   points.reserve(nv);
-  // Open addressing over one flat array (a slot holds an index into `points`, -1 when
-  // empty): no allocation per vertex, unlike a node-based map.
+  // Open addressing over one flat array: no allocation per vertex, unlike a node-based map.
+  // A slot keeps the upper half of its position's hash beside the index into `points`, so a
+  // probe of a free position costs one memory access (a position is compared only when its
+  // tag matches), and slots are prefetched a few vertices ahead: on large models the table
+  // outgrows the caches, and the weld is then as fast as memory delivers its slots.
   size_t capacity = 16;
   while (capacity < 2 * static_cast<size_t>(nv)) capacity *= 2;
-  std::vector<int> slots(capacity, -1);
-  std::vector<PositionKey> keys;
-  keys.reserve(nv);
+  const size_t mask = capacity - 1;
+  struct Slot {
+    uint32_t tag;
+    int index;  // into points; -1: empty
+  };
+  std::vector<Slot> slots(capacity, Slot{0, -1});
   const PositionHash hash;
+  std::vector<size_t> hashes(nv);
+  for (long long i = 0; i < nv; ++i) hashes[i] = hash(key_of(soup.points[i]));
+  constexpr long long kAhead = 16;
   for (long long i = 0; i < nv; ++i) {
+    if (i + kAhead < nv) __builtin_prefetch(&slots[hashes[i + kAhead] & mask]);
     if (!used[i]) {
       ++r.unreferenced_vertices;
       continue;
     }
     const PositionKey key = key_of(soup.points[i]);
-    size_t at = hash(key) & (capacity - 1);
-    while (slots[at] >= 0 && !(keys[slots[at]] == key)) at = (at + 1) & (capacity - 1);
-    if (slots[at] < 0) {
-      slots[at] = static_cast<int>(points.size());
+    const auto tag = static_cast<uint32_t>(hashes[i] >> 32);
+    size_t at = hashes[i] & mask;
+    while (slots[at].index >= 0 && !(slots[at].tag == tag && key_of(points[slots[at].index]) == key))
+      at = (at + 1) & mask;
+    if (slots[at].index < 0) {
+      slots[at] = {tag, static_cast<int>(points.size())};
       points.push_back(soup.points[i]);
-      keys.push_back(key);
     } else {
       ++r.welded_vertices;
     }
-    remap[i] = slots[at];
+    remap[i] = slots[at].index;
   }
   if (r.unreferenced_vertices)
     r.warnings.push_back(std::to_string(r.unreferenced_vertices) +
@@ -234,8 +204,7 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
       tris.push_back({ring[t[0]], ring[t[1]], ring[t[2]]});
   }
   // A triangle with a repeated vertex cannot be added; remove it, it holds no area.
-  std::vector<Tri> kept;
-  kept.reserve(tris.size());
+  size_t kept = 0;
   for (const Tri& t : tris) {
     if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
       ++r.degenerate_faces;
@@ -247,29 +216,45 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
       ++r.degenerate_faces;
       note(r, listed_degenerate, source + ": a triangle has zero area (collinear corners); kept");
     }
-    kept.push_back(t);
+    tris[kept++] = t;
   }
-  tris = std::move(kept);
-
-  bool closed = false;
-  r.non_manifold_edges =
-      orient_consistently(tris, static_cast<int>(points.size()), r.flipped_faces, closed);
+  tris.resize(kept);
+  // Each edge's sides found once: the orientation walks across them and the halfedges are
+  // built from them.
+  EdgePairs pairs = pair_edges(tris, static_cast<int>(points.size()));
+  r.non_manifold_edges = pairs.overused_edges;
+  std::vector<char> swapped(tris.size(), 0);
+  r.flipped_faces = orient_consistently(pairs, swapped);
   if (r.flipped_faces)
     r.warnings.push_back(std::to_string(r.flipped_faces) +
                          " faces were reversed to match their neighbours' orientation");
+  auto reversed = [&](size_t f) {
+    Tri t = tris[f];
+    if (swapped[f]) std::swap(t[1], t[2]);
+    return t;
+  };
   // A closed surface whose faces point inwards encloses a negative volume (divergence
   // theorem). Outward is what every solid format and slicer means, and what makes an emboss
   // go out of the part rather than into it; a cavity's inner shell is negative by itself but
   // the whole stays positive, so only the total decides.
+  const bool closed = std::find(pairs.opposite.begin(), pairs.opposite.end(), -1) == pairs.opposite.end();
   if (closed && r.non_manifold_edges == 0) {
     double six_volume = 0;
-    for (const Tri& t : tris) six_volume += glm::dot(points[t[0]], glm::cross(points[t[1]], points[t[2]]));
+    for (size_t f = 0; f < tris.size(); ++f) {
+      const Tri t = reversed(f);
+      six_volume += glm::dot(points[t[0]], glm::cross(points[t[1]], points[t[2]]));
+    }
     if (six_volume < 0) {
-      for (Tri& t : tris) std::swap(t[1], t[2]);
+      for (char& s : swapped) s = !s;
       r.reversed_inside_out = true;
       r.warnings.push_back("the surface was inside out (its faces pointed into the part, enclosing a "
                            "negative volume): every face was reversed so that they point outwards");
     }
+  }
+  if (r.flipped_faces || r.reversed_inside_out) {
+    for (size_t f = 0; f < tris.size(); ++f)
+      if (swapped[f]) std::swap(tris[f][1], tris[f][2]);
+    swap_sides(pairs, swapped);
   }
   if (r.non_manifold_edges)
     r.warnings.push_back(std::to_string(r.non_manifold_edges) +
@@ -280,7 +265,7 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
   // A manifold (every vertex one fan, every edge two faces running it opposite ways, or one)
   // is built in bulk; anything add_face would refuse or re-link goes face by face, so what is
   // dropped and counted is what add_face decides.
-  if (r.non_manifold_edges > 0 || !build_connectivity(mesh, tris)) {
+  if (r.non_manifold_edges > 0 || !build_connectivity(mesh, tris, pairs)) {
     MuteOpenMesh mute;
     for (const Tri& t : tris) {
       auto f = mesh.add_face(Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]),

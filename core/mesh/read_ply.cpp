@@ -233,6 +233,11 @@ PolygonSoup read_ply(std::string_view bytes, const std::string& source) {
       throw IoError(at_line(source, el.header_line) + ": element " + el.name +
                     " has no list property vertex_indices");
     if (is_vertex) soup.points.reserve(soup.points.size() + el.count);
+    if (is_face) {  // triangles, mostly
+      soup.corners.reserve(soup.corners.size() + 3 * el.count);
+      soup.starts.reserve(soup.starts.size() + el.count);
+      soup.lines.reserve(soup.lines.size() + el.count);
+    }
     for (long long r = 0; r < el.count; ++r) {
       Vec3 p(0);
       for (int i = 0; i < static_cast<int>(el.props.size()); ++i) {
@@ -245,19 +250,20 @@ PolygonSoup read_ply(std::string_view bytes, const std::string& source) {
           continue;
         }
         const int list_line = body.line();
-        const std::string at = body.where();
+        // Only an error message needs the place as text: not built for every face.
+        auto at = [&] { return *format == Format::Ascii ? at_line(source, list_line) : source; };
         double n = body.read(prop.count_type, "a list count");
-        if (n < 0) throw IoError(at + ": negative list length");
+        if (n < 0) throw IoError(at() + ": negative list length");
         if (static_cast<unsigned long long>(n) >
             body.remaining() / (*format == Format::Ascii ? 1 : size_of(prop.type)))
-          throw IoError(at + ": list of " + std::to_string(static_cast<long long>(n)) +
+          throw IoError(at() + ": list of " + std::to_string(static_cast<long long>(n)) +
                         " values runs past the end of the file (truncated file)");
         if (i == ilist) poly.clear();
         for (long long k = 0; k < static_cast<long long>(n); ++k) {
           double v = body.read(prop.type, "a list value");
           if (i != ilist) continue;
           if (!(std::abs(v) < 1e15))  // also refuses NaN; keeps the cast below defined
-            throw IoError(at + ": " + el.name + " vertex index " + std::to_string(v) +
+            throw IoError(at() + ": " + el.name + " vertex index " + std::to_string(v) +
                           " is out of range");
           poly.push_back(static_cast<long long>(v));
         }
@@ -266,7 +272,7 @@ PolygonSoup read_ply(std::string_view bytes, const std::string& source) {
           if (poly.size() >= 3)
             soup.add_polygon(poly.data(), poly.size(), list_line);
           else
-            soup.warnings.push_back(at + ": face " + std::to_string(face_no) + " with " +
+            soup.warnings.push_back(at() + ": face " + std::to_string(face_no) + " with " +
                                     std::to_string(poly.size()) + " vertices ignored");
           ++face_no;
         } else {  // triangle strips, -1 restarts; every other triangle is reversed
