@@ -1,5 +1,8 @@
 #include "core/geodesic/mesh_geometry.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -74,69 +77,77 @@ MeshGeometry make_mesh_geometry(const Mesh& mesh) {
   g.vertex_face.assign(nv, -1);
   g.vertex_normals.assign(nv, Vec3(0.0));
 
+  // Each face on its own first, in parallel (the trigonometry is most of the cost); then, in
+  // face order on one thread, what faces add up at their vertices, so every sum is taken in
+  // the same order whatever the thread count.
+  tbb::parallel_for(tbb::blocked_range<int>(0, nf, 4096), [&](const tbb::blocked_range<int>& range) {
+    for (int f = range.begin(); f < range.end(); ++f) {
+      const OpenMesh::FaceHandle fh(f);
+      const auto c = face_corners(mesh, fh);
+      g.corners[f] = c;
+      const Vec3 p0 = g.positions[c[0]], p1 = g.positions[c[1]], p2 = g.positions[c[2]];
+      const Vec3 u = p1 - p0, w = p2 - p0;
+      const Vec3 cr = glm::cross(u, w);
+      const double cl = glm::length(cr);
+      const double ul = glm::length(u);
+      for (int i = 0; i < 3; ++i)
+        g.edge_length[f][i] = glm::length(g.positions[c[(i + 1) % 3]] - g.positions[c[i]]);
+      const double longest = std::max({g.edge_length[f][0], g.edge_length[f][1], g.edge_length[f][2]});
+      // Thinner than the snap tolerance over its longest edge: every point of the face lies on
+      // one of its edges at the resolution classify() works to.
+      const bool degenerate = cl <= kSnapRelativeTolerance * longest * longest;
+      g.face_degenerate[f] = degenerate;
+      FaceFrame fr;
+      if (!degenerate) {
+        fr.e1 = u / ul;
+        fr.n = glm::normalize(cr / cl - glm::dot(cr / cl, fr.e1) * fr.e1);
+        fr.e2 = glm::cross(fr.n, fr.e1);
+        g.layout[f] = {Vec2(0.0), Vec2(ul, 0.0), Vec2(glm::dot(w, fr.e1), glm::dot(w, fr.e2))};
+      } else {
+        // A segment (or a point): e1 along its line, oriented so corner 1 lies on +x; the
+        // layout is that segment on the x axis. n is taken from the corners' vertex normals
+        // below, as the face has none of its own.
+        int s = 0;
+        for (int i = 1; i < 3; ++i)
+          if (g.edge_length[f][i] > g.edge_length[f][s]) s = i;
+        const Vec3 line = g.positions[c[(s + 1) % 3]] - g.positions[c[s]];
+        fr.e1 = longest > 0.0 ? line / longest : Vec3(1, 0, 0);
+        if (glm::dot(u, fr.e1) < 0.0 || (ul == 0.0 && glm::dot(w, fr.e1) < 0.0)) fr.e1 = -fr.e1;
+        g.layout[f] = {Vec2(0.0), Vec2(glm::dot(u, fr.e1), 0.0), Vec2(glm::dot(w, fr.e1), 0.0)};
+      }
+      g.frames[f] = fr;
+      g.face_area[f] = 0.5 * cl;
+      for (int i = 0; i < 3; ++i) {
+        const Vec3 a = g.positions[c[i]], b = g.positions[c[(i + 1) % 3]],
+                   d = g.positions[c[(i + 2) % 3]];
+        g.corner_angle[f][i] = angle_between(b - a, d - a);
+      }
+      auto h = mesh.halfedge_handle(fh);
+      for (int i = 0; i < 3; ++i, h = mesh.next_halfedge_handle(h)) {
+        const auto gh = mesh.face_handle(mesh.opposite_halfedge_handle(h));
+        g.neighbor[f][i] = gh.is_valid() ? gh.idx() : -1;  // its slot there is found below
+        if (!gh.is_valid()) g.neighbor_slot[f][i] = -1;
+      }
+    }
+  });
   double edge_sum = 0.0;
   long edge_count = 0;
   for (int f = 0; f < nf; ++f) {
-    const OpenMesh::FaceHandle fh(f);
-    const auto c = face_corners(mesh, fh);
-    g.corners[f] = c;
-    const Vec3 p0 = g.positions[c[0]], p1 = g.positions[c[1]], p2 = g.positions[c[2]];
-    const Vec3 u = p1 - p0, w = p2 - p0;
-    const Vec3 cr = glm::cross(u, w);
-    const double cl = glm::length(cr);
-    const double ul = glm::length(u);
-    for (int i = 0; i < 3; ++i)
-      g.edge_length[f][i] = glm::length(g.positions[c[(i + 1) % 3]] - g.positions[c[i]]);
-    const double longest = std::max({g.edge_length[f][0], g.edge_length[f][1], g.edge_length[f][2]});
-    // Thinner than the snap tolerance over its longest edge: every point of the face lies on
-    // one of its edges at the resolution classify() works to.
-    const bool degenerate = cl <= kSnapRelativeTolerance * longest * longest;
-    g.face_degenerate[f] = degenerate;
-    FaceFrame fr;
-    if (!degenerate) {
-      fr.e1 = u / ul;
-      fr.n = glm::normalize(cr / cl - glm::dot(cr / cl, fr.e1) * fr.e1);
-      fr.e2 = glm::cross(fr.n, fr.e1);
-      g.layout[f] = {Vec2(0.0), Vec2(ul, 0.0), Vec2(glm::dot(w, fr.e1), glm::dot(w, fr.e2))};
-    } else {
-      // A segment (or a point): e1 along its line, oriented so corner 1 lies on +x; the
-      // layout is that segment on the x axis. n is taken from the corners' vertex normals
-      // below, as the face has none of its own.
-      int s = 0;
-      for (int i = 1; i < 3; ++i)
-        if (g.edge_length[f][i] > g.edge_length[f][s]) s = i;
-      const Vec3 line = g.positions[c[(s + 1) % 3]] - g.positions[c[s]];
-      fr.e1 = longest > 0.0 ? line / longest : Vec3(1, 0, 0);
-      if (glm::dot(u, fr.e1) < 0.0 || (ul == 0.0 && glm::dot(w, fr.e1) < 0.0)) fr.e1 = -fr.e1;
-      g.layout[f] = {Vec2(0.0), Vec2(glm::dot(u, fr.e1), 0.0), Vec2(glm::dot(w, fr.e1), 0.0)};
-    }
-    g.frames[f] = fr;
-    g.face_area[f] = 0.5 * cl;
+    const auto& c = g.corners[f];
     for (int i = 0; i < 3; ++i) {
-      const Vec3 a = g.positions[c[i]], b = g.positions[c[(i + 1) % 3]],
-                 d = g.positions[c[(i + 2) % 3]];
-      const double ang = angle_between(b - a, d - a);
-      g.corner_angle[f][i] = ang;
+      const double ang = g.corner_angle[f][i];
       g.angle_sum[c[i]] += ang;
-      if (!degenerate) g.vertex_normals[c[i]] += ang * fr.n;
+      if (!g.face_degenerate[f]) g.vertex_normals[c[i]] += ang * g.frames[f].n;
       if (g.vertex_face[c[i]] < 0) g.vertex_face[c[i]] = f;
       g.max_edge_length = std::max(g.max_edge_length, g.edge_length[f][i]);
     }
-    auto h = mesh.halfedge_handle(fh);
-    for (int i = 0; i < 3; ++i, h = mesh.next_halfedge_handle(h)) {
-      const auto opp = mesh.opposite_halfedge_handle(h);
-      const auto gh = mesh.face_handle(opp);
-      if (!gh.is_valid()) {
-        g.neighbor[f][i] = -1;
-        g.neighbor_slot[f][i] = -1;
+    for (int i = 0; i < 3; ++i) {
+      const int across = g.neighbor[f][i];
+      if (across < 0) {
         g.vertex_on_boundary[c[i]] = 1;
         g.vertex_on_boundary[c[(i + 1) % 3]] = 1;
-        edge_sum += g.edge_length[f][i];
-        ++edge_count;
-        continue;
       }
-      g.neighbor[f][i] = gh.idx();  // its slot there is found below, from the corners
-      if (f < gh.idx()) {
+      if (across < 0 || f < across) {
         edge_sum += g.edge_length[f][i];
         ++edge_count;
       }

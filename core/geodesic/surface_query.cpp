@@ -111,7 +111,9 @@ bool closest_callback(RTCPointQueryFunctionArguments* args) {
   Vec3 b = closest_point_on_triangle(st->p, tri[0], tri[1], tri[2]);
   Vec3 q = b.x * tri[0] + b.y * tri[1] + b.z * tri[2];
   double d2 = glm::dot(q - st->p, q - st->p);
-  if (d2 >= st->best_dist2) return false;
+  // Of triangles equally near (a point on a shared edge), the lowest-numbered: the answer
+  // does not depend on the order the tree visits them in.
+  if (d2 > st->best_dist2 || (d2 == st->best_dist2 && args->primID > st->best_prim)) return false;
   st->best_dist2 = d2;
   st->best_prim = args->primID;
   st->best_bary = b;
@@ -222,6 +224,11 @@ SurfaceQuery::SurfaceQuery(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
   // touches less fresh memory (the load is bound by first-touch faults); queries here are
   // clicks and snaps, a few at a time.
   rtcSetSceneFlags(m.scene, static_cast<RTCSceneFlags>(RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT));
+  // Embree's fast (Morton-order) build rather than its SAH build, for the scene and its one
+  // geometry: a third of the time, and the tree only serves clicks, snaps and the box
+  // searches of a build, which measure the same on it (docs/BENCHMARKS.md, "Loading"). Their
+  // answers do not depend on the tree: ties are broken by triangle number.
+  rtcSetSceneBuildQuality(m.scene, RTC_BUILD_QUALITY_LOW);
   // Shared buffers: no second copy of the mesh in Embree's own allocation. Corners are
   // non-negative ints, read as unsigned.
   RTCGeometry geom = rtcNewGeometry(m.device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -233,6 +240,7 @@ SurfaceQuery::SurfaceQuery(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
     rtcReleaseGeometry(geom);
     embree_failed(m.device, "setting the geometry buffers");
   }
+  rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_LOW);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(m.scene, geom);
   rtcReleaseGeometry(geom);
@@ -328,7 +336,9 @@ void SurfaceQuery::faces_in_box(const BBox& box, std::vector<int>& out) const {
                             std::numeric_limits<float>::infinity());
   RTCPointQueryContext ctx;
   rtcInitPointQueryContext(&ctx);
+  const size_t first = out.size();
   rtcPointQuery(impl_->scene, &q, &ctx, box_callback, &st);
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end());  // not the tree's order
 }
 
 }  // namespace geotext

@@ -45,13 +45,15 @@ class SurfaceQuery {
   std::optional<PickHit> pick(Vec3 origin, Vec3 dir,
                               double max_t = std::numeric_limits<double>::infinity()) const;
 
-  // The closest point of the surface to p (exact per triangle, in double).
+  // The closest point of the surface to p (exact per triangle, in double); of triangles
+  // equally close, the one with the lowest number.
   SnapResult closest_point(Vec3 p) const;
 
   int face_count() const;
 
-  // Appends to `out` every face whose bounding box meets `box` (closed, in double), found
-  // through the BVH: the cost follows the faces near the box, not the mesh size.
+  // Appends to `out` every face whose bounding box meets `box` (closed, in double), in
+  // increasing order, found through the BVH: the cost follows the faces near the box, not
+  // the mesh size.
   void faces_in_box(const BBox& box, std::vector<int>& out) const;
 
  private:

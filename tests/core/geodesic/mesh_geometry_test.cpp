@@ -1,5 +1,7 @@
 #include "core/geodesic/mesh_geometry.h"
 
+#include <tbb/task_arena.h>
+
 #include <cmath>
 
 #include "tests/core/geodesic/geodesic_test_util.h"
@@ -35,6 +37,28 @@ TEST(MeshGeometry, FramesLayoutsAnglesAndAdjacency) {
   int boundary = 0;
   for (int v = 0; v < p.num_vertices; ++v) boundary += p.vertex_on_boundary[v];
   EXPECT_EQ(boundary, 12);
+}
+
+// The faces are measured in parallel and their sums taken in face order: one thread and all
+// of them give the same cache, bit for bit (a closed and a bordered mesh, many blocks each).
+TEST(MeshGeometry, SameBitsOnOneThreadAndOnAll) {
+  for (const Mesh& m : {make_icosphere({.radius = 1, .subdivisions = 5}),
+                        make_plane({.size_x = 3, .size_y = 2, .res_x = 120, .res_y = 90})}) {
+    ASSERT_GT(m.n_faces(), 20000u);
+    MeshGeometry one;
+    tbb::task_arena(1).execute([&] { one = make_mesh_geometry(m); });
+    const MeshGeometry all = make_mesh_geometry(m);
+    EXPECT_EQ(one.angle_sum, all.angle_sum);
+    EXPECT_EQ(one.vertex_normals, all.vertex_normals);
+    EXPECT_EQ(one.vertex_face, all.vertex_face);
+    EXPECT_EQ(one.vertex_on_boundary, all.vertex_on_boundary);
+    EXPECT_EQ(one.corner_angle, all.corner_angle);
+    EXPECT_EQ(one.neighbor, all.neighbor);
+    EXPECT_EQ(one.neighbor_slot, all.neighbor_slot);
+    EXPECT_EQ(one.mean_edge_length, all.mean_edge_length);
+    EXPECT_EQ(one.max_edge_length, all.max_edge_length);
+    for (int f = 0; f < all.num_faces; ++f) ASSERT_EQ(one.frames[f].n, all.frames[f].n) << "face " << f;
+  }
 }
 
 TEST(MeshGeometry, ClassifySnapsWithLengthToleranceAndEdgePointsAreCanonical) {

@@ -192,6 +192,32 @@ TEST(SurfaceQuery, PointsOnVerticesAndEdgesAreClassified) {
   EXPECT_EQ(edge.point.bary[(edge.point.element + 2) % 3], 0.0);
 }
 
+// A point equally near several triangles (on a shared vertex or edge) snaps to the
+// lowest-numbered of them, whatever order the tree visits them in: the same face for the
+// same point on the same mesh with its faces numbered the other way round.
+TEST(SurfaceQuery, EquallyNearTrianglesGiveTheLowestNumbered) {
+  const Mesh sphere = make_icosphere({.radius = 1, .subdivisions = 2});
+  std::vector<std::array<int, 3>> tris;
+  for (auto f : sphere.faces()) tris.push_back(face_corners(sphere, f));
+  Mesh reversed;
+  for (auto v : sphere.vertices()) reversed.add_vertex(sphere.point(v));
+  for (auto it = tris.rbegin(); it != tris.rend(); ++it)
+    reversed.add_face(OpenMesh::VertexHandle((*it)[0]), OpenMesh::VertexHandle((*it)[1]),
+                      OpenMesh::VertexHandle((*it)[2]));
+  const SurfaceQuery forward(sphere), backward(reversed);
+  const int nf = static_cast<int>(tris.size());
+  for (int v = 0; v < static_cast<int>(sphere.n_vertices()); v += 7) {
+    const Vec3 p = 1.5 * point(sphere, v);  // outside, straight above the vertex
+    int lowest = nf, highest = -1;
+    for (auto f : sphere.vf_range(OpenMesh::VertexHandle(v))) {
+      lowest = std::min(lowest, f.idx());
+      highest = std::max(highest, f.idx());
+    }
+    EXPECT_EQ(forward.closest_point(p).point.face, lowest) << "vertex " << v;
+    EXPECT_EQ(backward.closest_point(p).point.face, nf - 1 - highest) << "vertex " << v;
+  }
+}
+
 TEST(SurfaceQuery, DegenerateTriangleClosestPoint) {
   Vec3 a(0, 0, 0), b(1, 0, 0), c(2, 0, 0);  // collinear
   Vec3 w = closest_point_on_triangle({1.5, 1, 0}, a, b, c);
@@ -239,9 +265,9 @@ TEST(SurfaceQuery, FacesInBoxMatchBruteForce) {
       if (glm::all(glm::lessThanEqual(b.min, box.max)) && glm::all(glm::lessThanEqual(box.min, b.max)))
         expected.push_back(f.idx());
     }
-    std::vector<int> got;
+    std::vector<int> got = {-7};  // appended after what is there, in increasing order
     q.faces_in_box(box, got);
-    std::sort(got.begin(), got.end());
+    expected.insert(expected.begin(), -7);
     EXPECT_EQ(got, expected) << "trial " << trial;
   }
   std::vector<int> none;
