@@ -112,27 +112,37 @@ Mesh apply_patch(const Mesh& base, const TextPatch& patch, std::vector<bool>* te
   return out;
 }
 
+void copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces) {
+  // Reserve first so that neither the copy nor the additions reallocate (OpenMesh's own
+  // assignment clones the property arrays at their exact size, and the first added vertex
+  // would then copy them all again).
+  out.clear();
+  out.reserve(base.n_vertices() + more_vertices, base.n_edges() + more_faces * 3 / 2 + 16,
+              base.n_faces() + more_faces);
+  out.assign_connectivity(base);  // vertices, halfedges, faces and their status flags
+  out.property(out.points_pph()).data_vector() = base.property(base.points_pph()).data_vector();
+}
+
 void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out, std::vector<bool>* text_faces) {
+  if (!patch.text_only) copy_base_for_patch(base, out, patch.vertices.size(), patch.faces.size());
+  apply_patch_to_copy(base, patch, out, text_faces);
+}
+
+void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
+                         std::vector<bool>* text_faces) {
   if (patch.text_only) {
     if (text_faces) text_faces->assign(patch.faces.size(), true);
     patch_to_mesh(patch, out);
     return;
   }
   check_patch_indices(base, patch);
+  GEOTEXT_ASSERT(out.n_vertices() == base.n_vertices() && out.n_faces() == base.n_faces() &&
+                     out.n_edges() == base.n_edges(),
+                 "apply_patch_to_copy: the output does not hold a copy of the base");
   const int nf = static_cast<int>(base.n_faces());
   std::vector<int> replaced = patch.replaced_faces;
   std::sort(replaced.begin(), replaced.end());
   replaced.erase(std::unique(replaced.begin(), replaced.end()), replaced.end());
-
-  // Reserve first so that neither the copy nor the additions reallocate (OpenMesh's own
-  // assignment clones the property arrays at their exact size, and the first added vertex
-  // would then copy them all again).
-  out.clear();
-  const size_t patch_edges = patch.faces.size() * 3 / 2 + 16;
-  out.reserve(base.n_vertices() + patch.vertices.size(), base.n_edges() + patch_edges,
-              base.n_faces() + patch.faces.size());
-  out.assign_connectivity(base);  // vertices, halfedges, faces and their status flags
-  out.property(out.points_pph()).data_vector() = base.property(base.points_pph()).data_vector();
 
   // The edges that can lose both faces are among the replaced faces' edges.
   std::vector<int> edge_holes;

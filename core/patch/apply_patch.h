@@ -24,6 +24,15 @@ Mesh apply_patch(const Mesh& base, const TextPatch& patch, std::vector<bool>* te
 void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out,
                  std::vector<bool>* text_faces = nullptr);
 
+// apply_patch in two steps, so that the copy (the O(mesh) part) can run before the patch is
+// known, beside its build: copy_base_for_patch puts the base's arrays into `out` with room
+// for that many more vertices and faces (a larger patch only makes the arrays grow once),
+// apply_patch_to_copy then does what apply_patch does to that copy (a text-only patch
+// replaces it).
+void copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
+void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
+                         std::vector<bool>* text_faces = nullptr);
+
 // The text-only solid of a patch built with text_only = true.
 Mesh patch_to_mesh(const TextPatch& patch);
 void patch_to_mesh(const TextPatch& patch, Mesh& out);  // into `out`, cleared first

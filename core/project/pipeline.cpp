@@ -313,6 +313,28 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   return out;
 }
 
+// The output's copy of the base, made on a oneTBB task while the items are laid out and
+// built: it needs no patch, and it is the one O(mesh) step of a run (docs/ARCHITECTURE.md,
+// "Glyphs on both cores"). Whatever ends the run, the copy is waited for before `out` goes.
+class BaseCopyBeside {
+ public:
+  BaseCopyBeside(const Mesh& base, Mesh& out) {
+    // Room for a patch of this many vertices and faces; a larger one grows the arrays once.
+    constexpr size_t kPatchRoom = 1 << 16;
+    tasks_.run([&base, &out] { copy_base_for_patch(base, out, kPatchRoom, 2 * kPatchRoom); });
+  }
+  ~BaseCopyBeside() {
+    try {
+      tasks_.wait();
+    } catch (...) {  // the run is ending on another exception already; the copy goes with it
+    }
+  }
+  void wait() { tasks_.wait(); }
+
+ private:
+  tbb::task_group tasks_;
+};
+
 // The picking BVH, with the geometry cache built into `geometry` on a oneTBB task beside it:
 // the two only read the mesh, and the BVH's own parallel build takes whatever core the
 // geometry leaves.
@@ -328,6 +350,28 @@ SurfaceQuery query_beside_geometry(const Mesh& mesh, MeshGeometry& geometry) {
   }
   beside.wait();
   return std::move(*query);
+}
+
+// build_output, onto the copy of the base made beside the run when there is one (the time
+// spent waiting for it counts as the output's).
+void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside* base_copy) {
+  auto t0 = Clock::now();
+  if (base_copy) base_copy->wait();
+  std::vector<const TextPatch*> parts;
+  for (const PipelineItemResult& it : result.items)
+    if (!it.text_part.faces.empty()) parts.push_back(&it.text_part);
+  if (!parts.empty()) patch_to_mesh(merge_patches(parts), result.text_part);
+  if (result.patch.text_only) {
+    patch_to_mesh(result.patch, result.output);
+    result.output_text_faces.assign(result.output.n_faces(), true);
+  } else {
+    if (!base_copy) copy_base_for_patch(pm.mesh, result.output, result.patch.vertices.size(), result.patch.faces.size());
+    apply_patch_to_copy(pm.mesh, result.patch, result.output, &result.output_text_faces);
+  }
+  Report& report = result.report;
+  report.times.apply_ms = ms_since(t0);
+  report.counts.output_vertices = static_cast<int>(result.output.n_vertices());
+  report.counts.output_faces = static_cast<int>(result.output.n_faces());
 }
 
 }  // namespace
@@ -373,23 +417,7 @@ Font FontCache::get(const std::string& spec, const std::vector<FontVariation>& v
   return font;
 }
 
-void build_output(const PipelineMesh& pm, PipelineResult& result) {
-  auto t0 = Clock::now();
-  std::vector<const TextPatch*> parts;
-  for (const PipelineItemResult& it : result.items)
-    if (!it.text_part.faces.empty()) parts.push_back(&it.text_part);
-  if (!parts.empty()) patch_to_mesh(merge_patches(parts), result.text_part);
-  if (result.patch.text_only) {
-    patch_to_mesh(result.patch, result.output);
-    result.output_text_faces.assign(result.output.n_faces(), true);
-  } else {
-    apply_patch(pm.mesh, result.patch, result.output, &result.output_text_faces);
-  }
-  Report& report = result.report;
-  report.times.apply_ms = ms_since(t0);
-  report.counts.output_vertices = static_cast<int>(result.output.n_vertices());
-  report.counts.output_faces = static_cast<int>(result.output.n_faces());
-}
+void build_output(const PipelineMesh& pm, PipelineResult& result) { make_output(pm, result, nullptr); }
 
 PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectItem>& items,
                             FontCache& fonts, const PipelineOptions& options,
@@ -410,6 +438,8 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   report.mesh_bbox_diagonal = pm.geometry.bbox.diagonal();
   const bool check_base = options.check_base && pm.base_check && !items[0].text_only;
   if (check_base) pm.base_check->start();
+  std::optional<BaseCopyBeside> base_copy;
+  if (options.build_output && !items[0].text_only) base_copy.emplace(pm.mesh, result.output);
 
   for (size_t i = 0; i < items.size(); ++i) {
     ItemReport ir;
@@ -430,7 +460,7 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
 
   if (options.build_output) {
     checkpoint(options, PipelineStage::Output);
-    build_output(pm, result);
+    make_output(pm, result, base_copy ? &*base_copy : nullptr);
   }
   report.times.total_ms = ms_since(t_start);
   if (options.build_output && options.check_output) {

@@ -228,6 +228,37 @@ TEST(ApplyPatch, EmbossedGlyphMatchesTheFaceByFaceRebuild) {
   }
 }
 
+// The copy made before the patch is known, with room for fewer or more elements than the
+// patch brings, gives the same mesh as apply_patch, element for element.
+TEST(ApplyPatch, CopyFirstThenPatchIsTheSameMesh) {
+  const Mesh base = make_icosphere({.radius = 1, .subdivisions = 3});
+  TextPatch patch = fill_vertex_star(base, 17);
+  const TextPatch poke = poke_face(base, 40);
+  patch.replaced_faces.insert(patch.replaced_faces.end(), poke.replaced_faces.begin(), poke.replaced_faces.end());
+  patch.vertices = poke.vertices;
+  patch.faces.insert(patch.faces.end(), poke.faces.begin(), poke.faces.end());
+  patch.face_is_text.insert(patch.face_is_text.end(), poke.face_is_text.begin(), poke.face_is_text.end());
+  std::vector<bool> want_text;
+  const Mesh want = apply_patch(base, patch, &want_text);
+  for (size_t room : {size_t{0}, size_t{1}, size_t{100000}}) {
+    SCOPED_TRACE(room);
+    Mesh out;
+    copy_base_for_patch(base, out, room, room);
+    EXPECT_EQ(out.n_faces(), base.n_faces());
+    std::vector<bool> text;
+    apply_patch_to_copy(base, patch, out, &text);
+    ASSERT_EQ(out.n_faces(), want.n_faces());
+    ASSERT_EQ(out.n_vertices(), want.n_vertices());
+    EXPECT_EQ(text, want_text);
+    for (auto f : want.faces()) ASSERT_EQ(face_corners(out, f), face_corners(want, f)) << "face " << f.idx();
+    for (auto v : want.vertices()) ASSERT_EQ(point(out, v.idx()), point(want, v.idx()));
+    expect_consistent(out);
+  }
+  // Without the copy there is nothing to patch.
+  Mesh empty;
+  EXPECT_THROW(apply_patch_to_copy(base, patch, empty), AssertionError);
+}
+
 TEST(ApplyPatch, BadPatchesAreAssertions) {
   Mesh base = make_icosphere({.radius = 1, .subdivisions = 1});
   Mesh other = make_icosphere({.radius = 1, .subdivisions = 2});

@@ -122,6 +122,28 @@ TEST(Pipeline, SeveralItemsMergeOnTheBase) {
   EXPECT_EQ(two.report.output.components, 1);
 }
 
+// The output's copy of the base is made beside the build; the mesh is the one build_output
+// makes afterwards from the same result, face for face.
+TEST(Pipeline, OutputBuiltBesideTheRunIsTheOutputBuiltAfterIt) {
+  FontCache fonts;
+  const std::vector<ProjectItem> items = {item_on_top("Lo", 1.0, 0.05), item_on_top("T", -1.2, -0.05)};
+  const PipelineResult beside = run_pipeline(*box_mesh(), items, fonts);
+  PipelineOptions later_options;
+  later_options.build_output = false;
+  PipelineResult later = run_pipeline(*box_mesh(), items, fonts, later_options);
+  EXPECT_EQ(later.output.n_faces(), 0u);
+  build_output(*box_mesh(), later);
+  ASSERT_GT(beside.output.n_faces(), box_mesh()->mesh.n_faces());
+  ASSERT_EQ(beside.output.n_faces(), later.output.n_faces());
+  ASSERT_EQ(beside.output.n_vertices(), later.output.n_vertices());
+  EXPECT_EQ(beside.output_text_faces, later.output_text_faces);
+  for (auto f : later.output.faces())
+    ASSERT_EQ(face_corners(beside.output, f), face_corners(later.output, f)) << "face " << f.idx();
+  for (auto v : later.output.vertices())
+    ASSERT_EQ(point(beside.output, v.idx()), point(later.output, v.idx())) << "vertex " << v.idx();
+  EXPECT_EQ(beside.report.counts.output_faces, static_cast<int>(later.output.n_faces()));
+}
+
 TEST(Pipeline, OverlappingItemsAreRefused) {
   std::string msg = error_of(*box_mesh(), {item_on_top("L", 0.0, 0.05), item_on_top("L", 0.0, 0.05)});
   EXPECT_NE(msg.find("items[0] and items[1] overlap"), std::string::npos) << msg;
