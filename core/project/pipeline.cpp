@@ -438,13 +438,21 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   report.mesh_bbox_diagonal = pm.geometry.bbox.diagonal();
   const bool check_base = options.check_base && pm.base_check && !items[0].text_only;
   if (check_base) pm.base_check->start();
+  // The output's copy of the base starts once the first item's placement curve is done (its
+  // spans take both cores; a copy beside them slows them more than it gains), or at the first
+  // build when the fronts came ready-made.
   std::optional<BaseCopyBeside> base_copy;
-  if (options.build_output && !items[0].text_only) base_copy.emplace(pm.mesh, result.output);
+  const bool copy_beside = options.build_output && !items[0].text_only;
+  PipelineOptions item_options = options;
+  item_options.on_stage = [&](PipelineStage stage, size_t item) {
+    if (copy_beside && !base_copy && stage >= PipelineStage::Layout) base_copy.emplace(pm.mesh, result.output);
+    if (options.on_stage) options.on_stage(stage, item);
+  };
 
   for (size_t i = 0; i < items.size(); ++i) {
     ItemReport ir;
     result.items.push_back(
-        run_item(pm, items[i], i, fonts, options, fronts.empty() ? nullptr : fronts[i], ir));
+        run_item(pm, items[i], i, fonts, item_options, fronts.empty() ? nullptr : fronts[i], ir));
     report.times += ir.times;
     report.counts += ir.counts;
     for (const std::string& w : ir.warnings) report.warnings.push_back(item_name(i) + ": " + w);
