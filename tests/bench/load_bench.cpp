@@ -109,11 +109,12 @@ void load_pipeline_mesh_timed(benchmark::State& state, bool start_base_check) {
 void BM_LoadPipelineMesh(benchmark::State& state) { load_pipeline_mesh_timed(state, false); }
 void BM_LoadPipelineMeshStartingBaseCheck(benchmark::State& state) { load_pipeline_mesh_timed(state, true); }
 
-// A warm-up run first, so that even the rows of a single timed iteration (1.3M faces and up)
-// run in memory the process has used before, like the small rows' repeated iterations: their
-// ratio then shows how the work grows, not the first touch of fresh pages.
+// At least a second per row, so that even the 1.3M-face rows time a batch of several
+// iterations after Google Benchmark's first trial one, like the small rows: the ratios then
+// show how the work grows, not the first touch of fresh pages (one trial iteration of the
+// 1.3M icosphere took 500-750 ms, the batches after it 332).
 #define LOAD_MODELS(bm) \
-  BENCHMARK(bm)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime()->MinWarmUpTime(0.3)
+  BENCHMARK(bm)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0)
 LOAD_MODELS(BM_ReadMesh);
 LOAD_MODELS(BM_MeshGeometry);
 LOAD_MODELS(BM_SurfaceQuery);
