@@ -8,17 +8,14 @@
 #include <random>
 
 #include "core/mesh/make_shapes.h"
+#include "tests/support/mesh_triangles.h"
 
 namespace geotext {
 namespace {
 
 using Tris = std::vector<std::array<int, 3>>;
 
-Tris triangles_of(const Mesh& m) {
-  Tris t;
-  for (auto f : m.faces()) t.push_back(face_corners(m, f));
-  return t;
-}
+using test::triangles_of;
 
 int from(const Tris& t, int h) { return t[h / 3][h % 3]; }
 
