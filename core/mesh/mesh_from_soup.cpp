@@ -237,7 +237,8 @@ LoadReport mesh_from_soup(const PolygonSoup& soup, const std::string& source, Me
   // theorem). Outward is what every solid format and slicer means, and what makes an emboss
   // go out of the part rather than into it; a cavity's inner shell is negative by itself but
   // the whole stays positive, so only the total decides.
-  const bool closed = std::find(pairs.opposite.begin(), pairs.opposite.end(), -1) == pairs.opposite.end();
+  const bool closed =
+      std::find(pairs.opposite.begin(), pairs.opposite.end(), -1) == pairs.opposite.end();
   if (closed && r.non_manifold_edges == 0) {
     double six_volume = 0;
     for (size_t f = 0; f < tris.size(); ++f) {

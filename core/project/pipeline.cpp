@@ -365,7 +365,8 @@ void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside*
     patch_to_mesh(result.patch, result.output);
     result.output_text_faces.assign(result.output.n_faces(), true);
   } else {
-    if (!base_copy) copy_base_for_patch(pm.mesh, result.output, result.patch.vertices.size(), result.patch.faces.size());
+    if (!base_copy)
+      copy_base_for_patch(pm.mesh, result.output, result.patch.vertices.size(), result.patch.faces.size());
     apply_patch_to_copy(pm.mesh, result.patch, result.output, &result.output_text_faces);
   }
   Report& report = result.report;
@@ -445,7 +446,8 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   const bool copy_beside = options.build_output && !items[0].text_only;
   PipelineOptions item_options = options;
   item_options.on_stage = [&](PipelineStage stage, size_t item) {
-    if (copy_beside && !base_copy && stage >= PipelineStage::Layout) base_copy.emplace(pm.mesh, result.output);
+    if (copy_beside && !base_copy && stage >= PipelineStage::Layout)
+      base_copy.emplace(pm.mesh, result.output);
     if (options.on_stage) options.on_stage(stage, item);
   };
 

@@ -234,10 +234,11 @@ TEST(ApplyPatch, CopyFirstThenPatchIsTheSameMesh) {
   const Mesh base = make_icosphere({.radius = 1, .subdivisions = 3});
   TextPatch patch = fill_vertex_star(base, 17);
   const TextPatch poke = poke_face(base, 40);
-  patch.replaced_faces.insert(patch.replaced_faces.end(), poke.replaced_faces.begin(), poke.replaced_faces.end());
+  auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
+  append(patch.replaced_faces, poke.replaced_faces);
   patch.vertices = poke.vertices;
-  patch.faces.insert(patch.faces.end(), poke.faces.begin(), poke.faces.end());
-  patch.face_is_text.insert(patch.face_is_text.end(), poke.face_is_text.begin(), poke.face_is_text.end());
+  append(patch.faces, poke.faces);
+  append(patch.face_is_text, poke.face_is_text);
   std::vector<bool> want_text;
   const Mesh want = apply_patch(base, patch, &want_text);
   for (size_t room : {size_t{0}, size_t{1}, size_t{100000}}) {
