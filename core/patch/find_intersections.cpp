@@ -17,6 +17,7 @@
 #include <map>
 
 #include "core/base/errors.h"
+#include "core/patch/separated_fans.h"
 
 namespace geotext {
 namespace {
@@ -36,11 +37,13 @@ std::ptrdiff_t cutoff_for(size_t boxes) { return boxes < 20000 ? 150 : 2000; }
 struct Soup {
   std::vector<Point> points;
   const std::vector<std::array<int, 3>>* triangles;
+  // Per vertex: its fan's pairs need no test (core/patch/separated_fans.h); empty: not known.
+  std::vector<uint8_t> separated;
   const Point& at(int t, int k) const { return points[(*triangles)[t][k]]; }
 };
 
 Soup make_soup(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles) {
-  Soup soup{{}, &triangles};
+  Soup soup{{}, &triangles, {}};
   soup.points.reserve(positions.size());
   for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
   return soup;
@@ -123,6 +126,12 @@ bool pair_intersects(const Soup& soup, int a, int b) {
         ia = i, ib = j;
       }
   if (shared == 3) return true;  // the same triangle twice (either orientation): they overlap
+  if (!soup.separated.empty() && shared > 0) {
+    // Both lie in the fan around each corner they share: one shown apart settles the pair.
+    const bool apart = shared == 1 ? soup.separated[ta[ia]]
+                                   : soup.separated[ta[shared_a[0]]] || soup.separated[ta[shared_a[1]]];
+    if (apart) return false;
+  }
   if (shared == 2) {
     // Shared edge p-q; r and s are the corners opposite it in a and b. They overlap only
     // when the four points are coplanar and r, s lie on the same side of p-q.
@@ -240,21 +249,25 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
                                                     int first_tested,
                                                     const std::atomic<bool>* cancel) {
   std::vector<std::pair<int, int>> out;
-  const Soup soup = make_soup(positions, triangles);
+  Soup soup = make_soup(positions, triangles);
   const int n = static_cast<int>(triangles.size());
   first_tested = std::clamp(first_tested, 0, n);
 
   std::vector<Box> context, tested;
   context.reserve(first_tested);
   tested.reserve(n - first_tested);
+  std::vector<uint8_t> usable(n, 0);
   for (int i = 0; i < n; ++i) {
     const Point &p = soup.at(i, 0), &q = soup.at(i, 1), &r = soup.at(i, 2);
     if (CGAL::collinear(p, q, r)) {
       if (i >= first_tested) out.push_back({i, i});
       continue;
     }
+    usable[i] = 1;
     (i < first_tested ? context : tested).push_back(Box(p.bbox() + q.bbox() + r.bbox(), i));
   }
+  // Most candidate pairs are neighbours around a vertex: settled per vertex first.
+  soup.separated = separated_fans(positions, triangles, usable);
   std::vector<const Box*> context_ptr, tested_ptr;
   for (const Box& b : context) context_ptr.push_back(&b);
   for (const Box& b : tested) tested_ptr.push_back(&b);
