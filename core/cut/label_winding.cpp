@@ -157,6 +157,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
   UnionFind uf;
   std::vector<double> region_area;
   std::vector<uint8_t> region_outside;
+  std::vector<uint8_t> set_outside;  // per union-find root: some region of its set is outside
   IndexMap region_of;  // untouched base face -> region (before union)
   auto base_tagged = [&](int a, int b) {
     return std::binary_search(tagged_base_edges.begin(), tagged_base_edges.end(), undirected_edge_key(a, b));
@@ -166,6 +167,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
     int r = uf.make();
     region_area.push_back(0);
     region_outside.push_back(0);
+    set_outside.push_back(0);
     region_of.emplace(seed, r);
     std::deque<int> queue{seed};
     double area = 0;
@@ -175,6 +177,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
       area += geom.face_area[g];
       if (area > bound) {
         region_outside[r] = 1;
+        set_outside[uf.find(r)] = 1;
         break;
       }
       const auto& corner = geom.corners[g];
@@ -183,7 +186,18 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
         if (n < 0 || touched(n) || base_tagged(corner[k], corner[(k + 1) % 3])) continue;
         const auto [at, fresh] = region_of.emplace(n, r);
         if (!fresh) {
-          if (*at != r && uf.find(*at) != uf.find(r)) uf.unite(*at, r);  // mostly r itself
+          const int other = uf.find(*at), own = uf.find(r);
+          if (other == own) continue;  // mostly r itself
+          const bool outside = set_outside[other] || set_outside[own];
+          uf.unite(*at, r);
+          set_outside[uf.find(r)] = outside;
+          if (outside) {
+            // Joined to a region known to reach past the bound: outside too, and exploring
+            // it further changes nothing (every region left unexplored is outside).
+            region_outside[r] = 1;
+            region_area[r] = area;
+            return;
+          }
           continue;
         }
         queue.push_back(n);

@@ -158,6 +158,24 @@ TEST(LabelWinding, FloodFillIsBoundedByTheText) {
   EXPECT_LT(r.explored_faces, 1500) << "of " << m.n_faces();
 }
 
+// A line of glyphs: the outside along it is one region, met by a flood from each glyph in
+// turn. A flood that joins the part already found to reach past the bound stops there, so
+// the line costs a few of the bound's disks, not one per glyph.
+TEST(LabelWinding, FloodsStopWhereTheyJoinTheOutside) {
+  Mesh m = make_plane({150, 150, 300, 300, 0.0, 1});
+  ContourFixture fx(m);
+  for (int k = 0; k < 12; ++k) {
+    const double x = -60 + 10.0 * k;
+    fx.polygon(at_height({{x, -2.1}, {x + 4.3, -2.1}, {x + 4.3, 2.2}, {x, 2.2}}, 0));
+  }
+  CutOverlay ov = embed_contours(m, fx.all());
+  TextRegion r = label_winding(m, ov, fx.all());
+  EXPECT_TRUE(r.winding_consistent);
+  EXPECT_TRUE(r.outside_found);
+  EXPECT_EQ(r.enclosed_base_faces, 12 * 128);  // 8 by 8 cells of two faces in each glyph
+  EXPECT_LT(r.explored_faces, 15000) << "of " << m.n_faces();  // a flood per glyph: 34,000
+}
+
 TEST(LabelWinding, SliverPiecesThinnerThanTheMinimumWidthAreLeftOut) {
   Mesh m = grid();
   std::vector<Vec2> square = {{-2.2, -1.3}, {0.9, -1.3}, {0.9, 1.4}, {-2.2, 1.4}};
