@@ -112,7 +112,7 @@ Mesh apply_patch(const Mesh& base, const TextPatch& patch, std::vector<bool>* te
   return out;
 }
 
-void copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces) {
+std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces) {
   // Reserve first so that neither the copy nor the additions reallocate (OpenMesh's own
   // assignment clones the property arrays at their exact size, and the first added vertex
   // would then copy them all again).
@@ -121,15 +121,20 @@ void copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size
               base.n_faces() + more_faces);
   out.assign_connectivity(base);  // vertices, halfedges, faces and their status flags
   out.property(out.points_pph()).data_vector() = base.property(base.points_pph()).data_vector();
+  std::vector<int> unused;
+  for (auto v : base.vertices())
+    if (!base.halfedge_handle(v).is_valid()) unused.push_back(v.idx());
+  return unused;
 }
 
 void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out, std::vector<bool>* text_faces) {
-  if (!patch.text_only) copy_base_for_patch(base, out, patch.vertices.size(), patch.faces.size());
-  apply_patch_to_copy(base, patch, out, text_faces);
+  std::vector<int> unused;
+  if (!patch.text_only) unused = copy_base_for_patch(base, out, patch.vertices.size(), patch.faces.size());
+  apply_patch_to_copy(base, patch, out, unused, text_faces);
 }
 
 void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
-                         std::vector<bool>* text_faces) {
+                         const std::vector<int>& base_unused, std::vector<bool>* text_faces) {
   if (patch.text_only) {
     if (text_faces) text_faces->assign(patch.faces.size(), true);
     patch_to_mesh(patch, out);
@@ -139,16 +144,21 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
   GEOTEXT_ASSERT(out.n_vertices() == base.n_vertices() && out.n_faces() == base.n_faces() &&
                      out.n_edges() == base.n_edges(),
                  "apply_patch_to_copy: the output does not hold a copy of the base");
-  const int nf = static_cast<int>(base.n_faces());
+  const int nf = static_cast<int>(base.n_faces()), nb = static_cast<int>(base.n_vertices());
   std::vector<int> replaced = patch.replaced_faces;
   std::sort(replaced.begin(), replaced.end());
   replaced.erase(std::unique(replaced.begin(), replaced.end()), replaced.end());
 
-  // The edges that can lose both faces are among the replaced faces' edges.
-  std::vector<int> edge_holes;
+  // The edges that can lose both faces are among the replaced faces' edges, the vertices
+  // that can lose every face among their corners.
+  std::vector<int> edge_holes, vertex_holes;
   edge_holes.reserve(3 * replaced.size());
+  vertex_holes.reserve(3 * replaced.size() + base_unused.size() + patch.vertices.size());
   for (int f : replaced)
-    for (auto h : out.fh_range(FaceHandle(f))) edge_holes.push_back(h.edge().idx());
+    for (auto h : out.fh_range(FaceHandle(f))) {
+      edge_holes.push_back(h.edge().idx());
+      vertex_holes.push_back(h.to().idx());
+    }
   for (int f : replaced) out.delete_face(FaceHandle(f), false);
 
   auto fail = [&](const std::string& what) {
@@ -167,10 +177,14 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
                                   [&](int e) { return !out.status(EdgeHandle(e)).deleted(); }),
                    edge_holes.end());
   // Every vertex no face uses is dropped: the replaced region's interior, vertices the base
-  // already had unused, and patch vertices no patch face names.
-  std::vector<int> vertex_holes;
-  for (int v = 0; v < static_cast<int>(out.n_vertices()); ++v)
-    if (!out.halfedge_handle(VertexHandle(v)).is_valid()) vertex_holes.push_back(v);
+  // already had unused, and patch vertices no patch face names; none other can be unused.
+  vertex_holes.insert(vertex_holes.end(), base_unused.begin(), base_unused.end());
+  for (int v = nb; v < static_cast<int>(out.n_vertices()); ++v) vertex_holes.push_back(v);
+  std::sort(vertex_holes.begin(), vertex_holes.end());
+  vertex_holes.erase(std::unique(vertex_holes.begin(), vertex_holes.end()), vertex_holes.end());
+  vertex_holes.erase(std::remove_if(vertex_holes.begin(), vertex_holes.end(),
+                                    [&](int v) { return out.halfedge_handle(VertexHandle(v)).is_valid(); }),
+                     vertex_holes.end());
 
   std::vector<uint8_t> is_text(out.n_faces(), 0);
   for (size_t i = 0; i < patch.faces.size() && i < patch.face_is_text.size(); ++i)

@@ -26,12 +26,12 @@ void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out,
 
 // apply_patch in two steps, so that the copy (the O(mesh) part) can run before the patch is
 // known, beside its build: copy_base_for_patch puts the base's arrays into `out` with room
-// for that many more vertices and faces (a larger patch only makes the arrays grow once),
-// apply_patch_to_copy then does what apply_patch does to that copy (a text-only patch
-// replaces it).
-void copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
+// for that many more vertices and faces (a larger patch only makes the arrays grow once) and
+// returns the base's vertices no face uses; apply_patch_to_copy, given those, then does what
+// apply_patch does to that copy in the size of the patch (a text-only patch replaces it).
+std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
 void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
-                         std::vector<bool>* text_faces = nullptr);
+                         const std::vector<int>& base_unused, std::vector<bool>* text_faces = nullptr);
 
 // The text-only solid of a patch built with text_only = true.
 Mesh patch_to_mesh(const TextPatch& patch);

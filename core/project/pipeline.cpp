@@ -321,7 +321,7 @@ class BaseCopyBeside {
   BaseCopyBeside(const Mesh& base, Mesh& out) {
     // Room for a patch of this many vertices and faces; a larger one grows the arrays once.
     constexpr size_t kPatchRoom = 1 << 16;
-    tasks_.run([&base, &out] { copy_base_for_patch(base, out, kPatchRoom, 2 * kPatchRoom); });
+    tasks_.run([this, &base, &out] { unused_ = copy_base_for_patch(base, out, kPatchRoom, 2 * kPatchRoom); });
   }
   ~BaseCopyBeside() {
     try {
@@ -329,10 +329,15 @@ class BaseCopyBeside {
     } catch (...) {  // the run is ending on another exception already; the copy goes with it
     }
   }
-  void wait() { tasks_.wait(); }
+  // The base's vertices no face uses, once the copy is made.
+  const std::vector<int>& wait() {
+    tasks_.wait();
+    return unused_;
+  }
 
  private:
   tbb::task_group tasks_;
+  std::vector<int> unused_;
 };
 
 // The picking BVH, with the geometry cache built into `geometry` on a oneTBB task beside it:
@@ -356,7 +361,8 @@ SurfaceQuery query_beside_geometry(const Mesh& mesh, MeshGeometry& geometry) {
 // spent waiting for it counts as the output's).
 void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside* base_copy) {
   auto t0 = Clock::now();
-  if (base_copy) base_copy->wait();
+  std::vector<int> unused;
+  if (base_copy) unused = base_copy->wait();
   std::vector<const TextPatch*> parts;
   for (const PipelineItemResult& it : result.items)
     if (!it.text_part.faces.empty()) parts.push_back(&it.text_part);
@@ -366,8 +372,9 @@ void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside*
     result.output_text_faces.assign(result.output.n_faces(), true);
   } else {
     if (!base_copy)
-      copy_base_for_patch(pm.mesh, result.output, result.patch.vertices.size(), result.patch.faces.size());
-    apply_patch_to_copy(pm.mesh, result.patch, result.output, &result.output_text_faces);
+      unused = copy_base_for_patch(pm.mesh, result.output, result.patch.vertices.size(),
+                                   result.patch.faces.size());
+    apply_patch_to_copy(pm.mesh, result.patch, result.output, unused, &result.output_text_faces);
   }
   Report& report = result.report;
   report.times.apply_ms = ms_since(t0);

@@ -229,9 +229,11 @@ TEST(ApplyPatch, EmbossedGlyphMatchesTheFaceByFaceRebuild) {
 }
 
 // The copy made before the patch is known, with room for fewer or more elements than the
-// patch brings, gives the same mesh as apply_patch, element for element.
+// patch brings, gives the same mesh as apply_patch, element for element, and names the
+// base's vertex no face uses (the output drops it).
 TEST(ApplyPatch, CopyFirstThenPatchIsTheSameMesh) {
-  const Mesh base = make_icosphere({.radius = 1, .subdivisions = 3});
+  Mesh base = make_icosphere({.radius = 1, .subdivisions = 3});
+  const int base_unused = base.add_vertex({5, 5, 5}).idx();
   TextPatch patch = fill_vertex_star(base, 17);
   const TextPatch poke = poke_face(base, 40);
   auto append = [](auto& to, const auto& from) { to.insert(to.end(), from.begin(), from.end()); };
@@ -244,10 +246,11 @@ TEST(ApplyPatch, CopyFirstThenPatchIsTheSameMesh) {
   for (size_t room : {size_t{0}, size_t{1}, size_t{100000}}) {
     SCOPED_TRACE(room);
     Mesh out;
-    copy_base_for_patch(base, out, room, room);
+    const std::vector<int> unused = copy_base_for_patch(base, out, room, room);
     EXPECT_EQ(out.n_faces(), base.n_faces());
+    EXPECT_EQ(unused, std::vector<int>{base_unused});
     std::vector<bool> text;
-    apply_patch_to_copy(base, patch, out, &text);
+    apply_patch_to_copy(base, patch, out, unused, &text);
     ASSERT_EQ(out.n_faces(), want.n_faces());
     ASSERT_EQ(out.n_vertices(), want.n_vertices());
     EXPECT_EQ(text, want_text);
@@ -257,7 +260,7 @@ TEST(ApplyPatch, CopyFirstThenPatchIsTheSameMesh) {
   }
   // Without the copy there is nothing to patch.
   Mesh empty;
-  EXPECT_THROW(apply_patch_to_copy(base, patch, empty), AssertionError);
+  EXPECT_THROW(apply_patch_to_copy(base, patch, empty, {}), AssertionError);
 }
 
 TEST(ApplyPatch, BadPatchesAreAssertions) {
