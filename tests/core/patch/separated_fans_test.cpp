@@ -164,7 +164,9 @@ TEST(SeparatedFans, RandomFansAgreeWithCgalPairByPair) {
     apart += shown_apart;
     overlapping += !want.empty();
   }
-  RecordProperty("trials", trials), RecordProperty("apart", apart), RecordProperty("overlapping", overlapping);
+  RecordProperty("trials", trials);
+  RecordProperty("apart", apart);
+  RecordProperty("overlapping", overlapping);
   EXPECT_GT(trials, 3000);
   EXPECT_GT(apart, 500);
   EXPECT_GT(overlapping, 500);
