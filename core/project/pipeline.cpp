@@ -93,19 +93,22 @@ void check_region(const PipelineMesh& pm, const TextPatch& patch, size_t index) 
   for (int f : patch.replaced_faces) {
     OpenMesh::FaceHandle fh(f);
     for (auto v : mesh.fv_range(fh)) {
-      const Vec3 p = to_glm(mesh.point(v));
-      const std::string at = "vertex " + std::to_string(v.idx()) + " (" + format_number(p.x) + ", " +
-                             format_number(p.y) + ", " + format_number(p.z) + ")";
+      // Named only for an error: formatting it for every corner cost more than the checks.
+      auto at = [&] {
+        const Vec3 p = to_glm(mesh.point(v));
+        return "vertex " + std::to_string(v.idx()) + " (" + format_number(p.x) + ", " + format_number(p.y) +
+               ", " + format_number(p.z) + ")";
+      };
       if (!mesh.is_manifold(v))
         throw TopologyError(item_name(index) + ": the mesh is not manifold under the text: " +
-                            at + " joins several separate fans of faces" + why_dropped +
+                            at() + " joins several separate fans of faces" + why_dropped +
                             "; repair the mesh or move the text");
       if (mesh.is_boundary(v)) {
         if (dropped)
           throw TopologyError(item_name(index) + ": the mesh is not manifold under the text: " +
-                              "there is a hole at " + at + why_dropped +
+                              "there is a hole at " + at() + why_dropped +
                               "; repair the mesh or move the text");
-        throw InputError(item_name(index) + ": the text runs onto the mesh boundary at " + at +
+        throw InputError(item_name(index) + ": the text runs onto the mesh boundary at " + at() +
                          "; move the curve away from the edge or make the text smaller");
       }
     }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "core/base/errors.h"
@@ -185,6 +186,17 @@ TEST(Pipeline, TextRunningOffAnOpenBoundaryIsRefused) {
   }
   std::string msg = error_of(*plane_mesh(), {item});
   EXPECT_NE(msg.find("boundary"), std::string::npos) << msg;
+  // The message names a vertex on the edge, where it is (x and y of the plane's border).
+  const std::string lead = "items[0]: the text runs onto the mesh boundary at vertex ";
+  ASSERT_EQ(msg.rfind(lead, 0), 0u) << msg;
+  const size_t open = msg.find(" (", lead.size()), close = msg.find(')', open);
+  ASSERT_NE(close, std::string::npos) << msg;
+  const std::string at = msg.substr(open + 2, close - open - 2);
+  double x = 0, y = 0, z = 1;
+  ASSERT_EQ(std::sscanf(at.c_str(), "%lf, %lf, %lf", &x, &y, &z), 3) << at;
+  EXPECT_TRUE(std::abs(std::abs(x) - 2) < 1e-12 || std::abs(std::abs(y) - 2) < 1e-12) << at;
+  EXPECT_EQ(z, 0.0);
+  EXPECT_NE(msg.find("; move the curve away from the edge or make the text smaller"), std::string::npos) << msg;
 }
 
 TEST(Pipeline, ResnapsAStaleProjectPoint) {
