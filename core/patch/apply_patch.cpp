@@ -186,15 +186,16 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
                                     [&](int v) { return out.halfedge_handle(VertexHandle(v)).is_valid(); }),
                      vertex_holes.end());
 
-  std::vector<uint8_t> is_text(out.n_faces(), 0);
-  for (size_t i = 0; i < patch.faces.size() && i < patch.face_is_text.size(); ++i)
-    is_text[nf + i] = patch.face_is_text[i] != 0;
+  // Where each patch face ends up (only patch faces can be text: the flags are set from these
+  // at the end, so no pass over the mesh's faces is needed).
+  std::vector<int> patch_face_at(patch.faces.size());
+  for (size_t i = 0; i < patch_face_at.size(); ++i) patch_face_at[i] = nf + static_cast<int>(i);
 
   // Faces first, then vertices, then edges: each pass only follows links the earlier
   // passes have already made consistent.
   const int new_nf = fill_holes(static_cast<int>(out.n_faces()), replaced, [&](int from, int to) {
     move_face(out, from, to);
-    is_text[to] = is_text[from];
+    if (from >= nf) patch_face_at[from - nf] = to;
   });
   const int new_nv = fill_holes(static_cast<int>(out.n_vertices()), vertex_holes,
                                 [&](int from, int to) { move_vertex(out, from, to); });
@@ -202,7 +203,11 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
                                 [&](int from, int to) { move_edge(out, from, to); });
   out.resize(new_nv, new_ne, new_nf);
 
-  if (text_faces) text_faces->assign(is_text.begin(), is_text.begin() + new_nf);
+  if (text_faces) {
+    text_faces->assign(new_nf, false);
+    for (size_t i = 0; i < patch.faces.size() && i < patch.face_is_text.size(); ++i)
+      if (patch.face_is_text[i]) (*text_faces)[patch_face_at[i]] = true;
+  }
 }
 
 Mesh patch_to_mesh(const TextPatch& patch) {
