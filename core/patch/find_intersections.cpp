@@ -39,11 +39,14 @@ struct Soup {
   const std::vector<std::array<int, 3>>* triangles;
   // Per vertex: its fan's pairs need no test (core/patch/separated_fans.h); empty: not known.
   std::vector<uint8_t> separated;
+  // Per triangle: every corner's fan is separated, so any pair of it and a triangle sharing
+  // a corner with it is settled (a triangle twice over is never in a separated fan).
+  std::vector<uint8_t> corners_separated;
   const Point& at(int t, int k) const { return points[(*triangles)[t][k]]; }
 };
 
 Soup make_soup(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles) {
-  Soup soup{{}, &triangles, {}};
+  Soup soup{{}, &triangles, {}, {}};
   soup.points.reserve(positions.size());
   for (const Vec3& p : positions) soup.points.emplace_back(p.x, p.y, p.z);
   return soup;
@@ -116,6 +119,13 @@ bool apart_in_projection_at_edge(const Point& p, const Point& q, const Point& r,
 bool pair_intersects(const Soup& soup, int a, int b) {
   const auto& ta = (*soup.triangles)[a];
   const auto& tb = (*soup.triangles)[b];
+  if (!soup.corners_separated.empty() && (soup.corners_separated[a] | soup.corners_separated[b])) {
+    // Most candidates are such neighbours: told apart without the slot bookkeeping below.
+    const bool neighbours = (ta[0] == tb[0]) | (ta[0] == tb[1]) | (ta[0] == tb[2]) | (ta[1] == tb[0]) |
+                            (ta[1] == tb[1]) | (ta[1] == tb[2]) | (ta[2] == tb[0]) | (ta[2] == tb[1]) |
+                            (ta[2] == tb[2]);
+    if (neighbours) return false;
+  }
   int shared = 0, ia = -1, ib = -1;  // ia / ib: the slot of one shared corner in a / b
   int shared_a[2] = {-1, -1};        // slots in a of the shared corners (first two)
   for (int i = 0; i < 3; ++i)
@@ -268,6 +278,11 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
   }
   // Most candidate pairs are neighbours around a vertex: settled per vertex first.
   soup.separated = separated_fans(positions, triangles, usable);
+  soup.corners_separated.resize(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& t = triangles[i];
+    soup.corners_separated[i] = soup.separated[t[0]] & soup.separated[t[1]] & soup.separated[t[2]];
+  }
   std::vector<const Box*> context_ptr, tested_ptr;
   for (const Box& b : context) context_ptr.push_back(&b);
   for (const Box& b : tested) tested_ptr.push_back(&b);
