@@ -1,6 +1,8 @@
 // Emboss / engrave / imprint / text-only patches (see the header).
 #include "core/patch/build_text.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <algorithm>
 #include <chrono>
 #include <deque>
@@ -8,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <unordered_map>
 
@@ -396,9 +399,23 @@ std::vector<Field> fields_for(OffsetNormals mode, double smooth_radius, double d
 struct Tried {
   Built built;
   std::vector<PatchIntersection> pairs;
+  std::optional<PatchTopology> topology;  // of built.patch, when found beside the check
   std::string field;  // the field's name, or "per piece (...)" for a composition
   PieceDirections dirs;  // what it was built along (pointers into build_best's `store`)
 };
+
+// The exact check of a candidate and, beside it, the topology check the kept candidate needs
+// (mostly the first one tried): a core that runs out of glyph groups takes the topology
+// while the check goes on, instead of after it.
+void check_candidate(const Mesh& mesh, Tried& t, const BuildOptions& opt, bool with_topology) {
+  if (!with_topology) {
+    t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+    return;
+  }
+  // oneTBB runs the last function on the calling thread and leaves the others to be taken.
+  tbb::parallel_invoke([&] { t.topology = check_patch_topology(mesh, t.built.patch); },
+                       [&] { t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query); });
+}
 
 // Intersecting pairs touching each piece of T_F (a pair between two pieces counts for both).
 std::map<int, int> pairs_by_piece(const Tried& t) {
@@ -517,7 +534,7 @@ Tried translate_in_places(const Mesh& mesh, const Prepared& p, Tried best, doubl
     t.field = name;
     t.dirs = every_piece(p, store.back());
     t.built = make_patch(mesh, p, t.dirs, d, opt.text_only);
-    t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+    check_candidate(mesh, t, opt, true);
     mark_intersecting(t, nb, hot);  // the next round's clusters grow by what still intersects
     if (better(t, best)) best = std::move(t);
   }
@@ -534,7 +551,7 @@ Tried translate_in_places(const Mesh& mesh, const Prepared& p, Tried best, doubl
 // its elements stay put), which the result's `dirs` point into.
 Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
                  const std::vector<Field>& fields, double d, const BuildOptions& opt,
-                 std::deque<Directions>& store, bool translate = true) {
+                 std::deque<Directions>& store, bool translate = true, bool with_topology = true) {
   auto finish = [&](Tried t) {
     return translate ? translate_in_places(mesh, p, std::move(t), d, opt, store) : t;
   };
@@ -549,7 +566,7 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
     t.dirs = every_piece(p, store.back());
     t.built = make_patch(mesh, p, t.dirs, d, opt.text_only);
     if (!opt.check_self_intersections) return t;
-    t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+    check_candidate(mesh, t, opt, with_topology);
     if (t.pairs.empty() && t.built.folded_faces == 0) return t;
     dirty.push_back(pairs_by_piece(t));
     if (!best || better(t, *best)) best = std::move(t);
@@ -581,7 +598,7 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
   t.field += ")";
   t.built = make_patch(mesh, p, mixed, d, opt.text_only);
   t.dirs = std::move(mixed);
-  t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+  check_candidate(mesh, t, opt, with_topology);
   if (better(t, *best)) best = std::move(t);
   return finish(std::move(*best));
 }
@@ -697,7 +714,7 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
                              " goes through the part, which is only " + format_number(thick) +
                              " thick there");
   }
-  PatchTopology topo = check_patch_topology(mesh, patch);
+  const PatchTopology topo = chosen.topology ? *chosen.topology : check_patch_topology(mesh, patch);
   rep.seamless = topo.seamless;
   rep.manifold = topo.manifold;
   rep.volume_change = patch_volume_change(mesh, patch);
@@ -723,7 +740,7 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
           // Without the translations: an offset valid without them is valid with them,
           // and the bisection stays ten builds of each field.
           Tried t = build_best(mesh, geom, prepared, fields_for(opt.normals, opt.smooth_radius, sign * mid),
-                               sign * mid, opt, store, false);
+                               sign * mid, opt, store, false, false);
           (t.pairs.empty() ? lo : hi) = mid;
         }
         rep.max_valid_offset = sign * lo;
