@@ -3,6 +3,9 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 
 namespace geotext {
@@ -111,16 +114,26 @@ std::vector<uint8_t> separated_fans(const std::vector<Vec3>& positions,
         for (int k = 0; k < 3; ++k) corner[fill[triangles[t][k]]++] = 3 * t + k;
   }
   std::vector<uint8_t> out(V, 0);
-  Wedge w[kMaxFan];
-  for (int v = 0; v < V; ++v) {
-    const int k = start[v + 1] - start[v];
-    if (k < 2 || k > kMaxFan) continue;
-    for (int i = 0; i < k; ++i) {
-      const int c = corner[start[v] + i], t = c / 3, slot = c % 3;
-      w[i] = {triangles[t][(slot + 1) % 3], triangles[t][(slot + 2) % 3]};
+  auto walk = [&](int first, int last) {
+    Wedge w[kMaxFan];
+    for (int v = first; v < last; ++v) {
+      const int k = start[v + 1] - start[v];
+      if (k < 2 || k > kMaxFan) continue;
+      for (int i = 0; i < k; ++i) {
+        const int c = corner[start[v] + i], t = c / 3, slot = c % 3;
+        w[i] = {triangles[t][(slot + 1) % 3], triangles[t][(slot + 2) % 3]};
+      }
+      out[v] = fan_separated(positions, v, w, k);
     }
-    out[v] = fan_separated(positions, v, w, k);
-  }
+  };
+  // Each vertex's answer is its own: a whole mesh's (the base check) on every core, a patch's
+  // (a few thousand vertices, beside other glyph groups) on one.
+  constexpr int kGrain = 16384;
+  if (V < 4 * kGrain)
+    walk(0, V);
+  else
+    tbb::parallel_for(tbb::blocked_range<int>(0, V, kGrain),
+                      [&](const tbb::blocked_range<int>& r) { walk(r.begin(), r.end()); });
   return out;
 }
 
