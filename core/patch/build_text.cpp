@@ -409,12 +409,14 @@ struct Tried {
 // while the check goes on, instead of after it.
 void check_candidate(const Mesh& mesh, Tried& t, const BuildOptions& opt, bool with_topology) {
   if (!with_topology) {
-    t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query);
+    t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query, opt.cut_checks);
     return;
   }
   // oneTBB runs the last function on the calling thread and leaves the others to be taken.
   tbb::parallel_invoke([&] { t.topology = check_patch_topology(mesh, t.built.patch); },
-                       [&] { t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query); });
+                       [&] {
+                         t.pairs = find_patch_intersections(mesh, t.built.patch, opt.query, opt.cut_checks);
+                       });
 }
 
 // Intersecting pairs touching each piece of T_F (a pair between two pieces counts for both).
@@ -681,7 +683,7 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
     Built solid = make_patch(mesh, prepared, chosen.dirs, d, true);
     if (opt.check_self_intersections)
       rep.text_part_intersections =
-          static_cast<int>(find_patch_intersections(mesh, solid.patch, opt.query).size());
+          static_cast<int>(find_patch_intersections(mesh, solid.patch, opt.query, opt.cut_checks).size());
     *text_part = std::move(solid.patch);
   }
   rep.ms_self_intersection = ms_since(t0);

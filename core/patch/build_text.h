@@ -63,6 +63,9 @@ struct BuildOptions {
   // Cooperative cancellation (PipelineOptions::cancel): checked between the steps (cut,
   // label, offset, checks, self-intersection); once *cancel is true, throws Cancelled.
   const std::atomic<bool>* cancel = nullptr;
+  // Cut each exact check in halves searched side by side: build_text sets it for a text built
+  // in one piece (no other glyph group is built beside it to take the other core).
+  bool cut_checks = false;
 };
 
 struct BuildReport {

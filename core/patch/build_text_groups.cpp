@@ -124,12 +124,17 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedTex
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                      const std::vector<const MappedContour*>& contours, const BuildOptions& opt,
                      BuildReport* report, const MappedText* text, TextPatch* text_part) {
-  auto together = [&] { return build_text_together(mesh, geom, contours, opt, report, text, text_part); };
+  auto together = [&] {
+    BuildOptions whole = opt;
+    whole.cut_checks = true;  // one piece: its checks can have every core
+    return build_text_together(mesh, geom, contours, whole, report, text, text_part);
+  };
   const std::vector<std::vector<int>> groups = group_glyph_contours(geom, contours);
   if (groups.size() < 2) return together();
 
   BuildOptions group_opt = opt;
   group_opt.find_max_valid_offset = false;  // an invalid group sends the text to `together`
+  group_opt.cut_checks = false;             // the groups themselves take the cores
   std::vector<GroupBuild> builds(groups.size());
   tbb::parallel_for(size_t{0}, groups.size(), [&](size_t i) {
     GroupBuild& b = builds[i];

@@ -264,7 +264,7 @@ double patch_volume_change(const Mesh& base, const TextPatch& patch) {
 }
 
 std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const TextPatch& patch,
-                                                        const SurfaceQuery* query) {
+                                                        const SurfaceQuery* query, bool cut) {
   const int nb = patch.base_vertex_count;
   PatchSoup soup{base, patch, {}, {}, {}, {}};
   std::vector<int> base_face_of;  // per context triangle: its base face
@@ -312,7 +312,7 @@ std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const 
   const int first = static_cast<int>(soup.triangles.size());
   for (const auto& t : patch.faces) soup.add(t);
   std::vector<PatchIntersection> out;
-  for (auto [i, j] : find_intersections(soup.positions, soup.triangles, first)) {
+  for (auto [i, j] : find_intersections(soup.positions, soup.triangles, first, nullptr, cut)) {
     // i <= j and j is always a patch face: i is a base face when it lies in the context.
     if (i < first)
       out.push_back({j - first, base_face_of[i], true});

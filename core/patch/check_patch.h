@@ -58,8 +58,10 @@ struct PatchIntersection {
 // The patch against itself and against the kept base faces near it, decided exactly: every
 // pair that makes the output self-intersect there. With `query` the nearby faces come from
 // its BVH (cost bounded by the text region); without it, from a scan of every face box.
+// `cut`: searched in halves side by side (find_intersections), for a caller with a core free.
 std::vector<PatchIntersection> find_patch_intersections(const Mesh& base, const TextPatch& patch,
-                                                        const SurfaceQuery* query = nullptr);
+                                                        const SurfaceQuery* query = nullptr,
+                                                        bool cut = false);
 
 // The pairs of a merged patch whose faces belong to different parts (part_of_face: one per
 // patch face, e.g. the item or the glyph group it came from), each part already checked by

@@ -198,8 +198,10 @@ auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& o
   };
 }
 
-// Fewer boxes than this are searched in one piece.
+// Fewer boxes than this are searched in one piece, a mesh's or a patch's alone; a patch and
+// its context with at least kSplitPatchAt are cut once when asked (find_intersections' `cut`).
 constexpr size_t kSplitAt = 20000;
+constexpr size_t kSplitPatchAt = 500;
 
 double centre_x(const Box* b) { return 0.5 * (b->min_coord(0) + b->max_coord(0)); }
 
@@ -209,12 +211,16 @@ double centre_x(const Box* b) { return 0.5 * (b->min_coord(0) + b->max_coord(0))
 // reach over it, which are the only ones that can meet the other half. Every pair is found
 // in exactly one of the three searches, so the pairs are those of one search of all the
 // boxes, whatever the thread count.
+// Only pairs `tested(a, b)` lets through are tested; sets of fewer than `split_at` boxes
+// are not cut.
+template <class Tested = decltype(every_pair)>
 void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::atomic<bool>* cancel,
-                int depth, PairList& out) {
-  if (depth == 0 || boxes.size() < kSplitAt) {
+                int depth, PairList& out, Tested tested = every_pair, size_t split_at = kSplitAt) {
+  if (depth == 0 || boxes.size() < split_at) {
     size_t candidates = 0;
     CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
-                                  collect_into(soup, cancel, out, candidates), cutoff_for(boxes.size()));
+                                  collect_into(soup, cancel, out, candidates, tested),
+                                  cutoff_for(boxes.size()));
     return;
   }
   const auto mid = boxes.begin() + static_cast<std::ptrdiff_t>(boxes.size() / 2);
@@ -230,14 +236,14 @@ void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::ato
   for (const Box* b : right)
     if (b->min_coord(0) <= left_reach) right_over.push_back(b);
   PairList left_pairs, right_pairs, across;
-  tbb::parallel_invoke([&] { find_pairs(left, soup, cancel, depth - 1, left_pairs); },
-                       [&] { find_pairs(right, soup, cancel, depth - 1, right_pairs); },
+  tbb::parallel_invoke([&] { find_pairs(left, soup, cancel, depth - 1, left_pairs, tested, split_at); },
+                       [&] { find_pairs(right, soup, cancel, depth - 1, right_pairs, tested, split_at); },
                        [&] {
                          if (left_over.empty() || right_over.empty()) return;
                          size_t candidates = 0;
                          CGAL::box_intersection_d(left_over.begin(), left_over.end(),
                                                   right_over.begin(), right_over.end(),
-                                                  collect_into(soup, cancel, across, candidates),
+                                                  collect_into(soup, cancel, across, candidates, tested),
                                                   cutoff_for(left_over.size() + right_over.size()));
                        });
   for (const PairList* part : {&left_pairs, &right_pairs, &across})
@@ -257,7 +263,7 @@ int split_depth() {
 std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& positions,
                                                     const std::vector<std::array<int, 3>>& triangles,
                                                     int first_tested,
-                                                    const std::atomic<bool>* cancel) {
+                                                    const std::atomic<bool>* cancel, bool cut) {
   std::vector<std::pair<int, int>> out;
   Soup soup = make_soup(positions, triangles);
   const int n = static_cast<int>(triangles.size());
@@ -289,14 +295,12 @@ std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& pos
 
   const bool together = !context_ptr.empty() && tested_ptr.size() + context_ptr.size() < kSplitAt;
   if (together) {
-    // A patch and its context: one search of all their boxes, which costs less than one of
-    // the tested boxes and another of them against the context; context pairs are passed over.
+    // A patch and its context: one search of all their boxes (cut once when large), which
+    // costs less than one of the tested boxes and another of them against the context;
+    // context pairs are passed over.
     tested_ptr.insert(tested_ptr.end(), context_ptr.begin(), context_ptr.end());
-    size_t candidates = 0;
     const auto one_tested = [first_tested](int, int b) { return b >= first_tested; };
-    CGAL::box_self_intersection_d(tested_ptr.begin(), tested_ptr.end(),
-                                  collect_into(soup, cancel, out, candidates, one_tested),
-                                  cutoff_for(tested_ptr.size()));
+    find_pairs(tested_ptr, soup, cancel, cut && split_depth() > 0 ? 1 : 0, out, one_tested, kSplitPatchAt);
   } else {
     find_pairs(tested_ptr, soup, cancel, split_depth(), out);
   }

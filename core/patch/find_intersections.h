@@ -23,11 +23,15 @@ namespace geotext {
 // context: pairs of two context triangles are not tested, and degenerate context triangles
 // are skipped (they cannot be tested; the base mesh's own defects are not ours to report).
 // Candidates come from CGAL's box_intersection_d, so the cost follows the overlapping boxes.
-// Once *cancel is true the search throws Cancelled (core/base/errors.h).
+// Once *cancel is true the search throws Cancelled (core/base/errors.h). With `cut`, a
+// patch and its context of a few hundred boxes or more are searched in two halves side by
+// side, for a caller that leaves a core free (a text built in one piece); the pairs are the
+// same either way.
 std::vector<std::pair<int, int>> find_intersections(const std::vector<Vec3>& positions,
                                                     const std::vector<std::array<int, 3>>& triangles,
                                                     int first_tested = 0,
-                                                    const std::atomic<bool>* cancel = nullptr);
+                                                    const std::atomic<bool>* cancel = nullptr,
+                                                    bool cut = false);
 
 // Pairs (i, j), i < j, of intersecting triangles of different groups (group[i] != group[j]),
 // sorted: the meeting of separately checked parts, each already tested against itself.

@@ -301,5 +301,39 @@ TEST(FindIntersections, ACutSearchFindsThePairsOfOneSearch) {
   for (auto [a, b] : cut) EXPECT_TRUE(a < big_faces && b >= big_faces) << a << " " << b;
 }
 
+// A patch and its context searched in halves side by side (`cut`, as for a text built in one
+// piece) give the pairs of one search: small spheres (the patch) through the faces of a big
+// one near them (the context), with some faces of the context far from any crossing.
+TEST(FindIntersections, ACutPatchSearchFindsThePairsOfOneSearch) {
+  const Mesh big = make_icosphere({.radius = 1, .subdivisions = 5});
+  const Mesh small = make_icosphere({.radius = 0.1, .subdivisions = 2});
+  std::vector<Vec3> pos;
+  Tris tris;
+  for (auto v : big.vertices()) pos.push_back(to_glm(big.point(v)));
+  for (auto f : big.faces()) {
+    const auto c = face_corners(big, f);
+    const Vec3 centre = (pos[c[0]] + pos[c[1]] + pos[c[2]]) / 3.0;
+    if (centre.z > 0.6) tris.push_back(c);  // the context: a cap around the pole
+  }
+  const int first = static_cast<int>(tris.size());
+  for (const Vec3& at : {Vec3(0, 0, 1), Vec3(0.3, 0, 0.954), Vec3(0, -0.3, 0.954)}) {
+    const int base = static_cast<int>(pos.size());
+    for (auto v : small.vertices()) pos.push_back(to_glm(small.point(v)) + at);
+    for (auto f : small.faces()) {
+      const auto c = face_corners(small, f);
+      tris.push_back({c[0] + base, c[1] + base, c[2] + base});
+    }
+  }
+  ASSERT_GT(tris.size(), 1500u);
+  Pairs whole, cut;
+  tbb::task_arena(4).execute([&] {
+    whole = find_intersections(pos, tris, first);
+    cut = find_intersections(pos, tris, first, nullptr, true);
+  });
+  ASSERT_FALSE(whole.empty());
+  EXPECT_EQ(cut, whole);
+  for (auto [a, b] : whole) EXPECT_GE(b, first);  // no pair of two context faces
+}
+
 }  // namespace
 }  // namespace geotext
