@@ -196,7 +196,8 @@ TEST(Pipeline, TextRunningOffAnOpenBoundaryIsRefused) {
   ASSERT_EQ(std::sscanf(at.c_str(), "%lf, %lf, %lf", &x, &y, &z), 3) << at;
   EXPECT_TRUE(std::abs(std::abs(x) - 2) < 1e-12 || std::abs(std::abs(y) - 2) < 1e-12) << at;
   EXPECT_EQ(z, 0.0);
-  EXPECT_NE(msg.find("; move the curve away from the edge or make the text smaller"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("; move the curve away from the edge or make the text smaller"), std::string::npos)
+      << msg;
 }
 
 TEST(Pipeline, ResnapsAStaleProjectPoint) {
