@@ -112,7 +112,7 @@ Mesh apply_patch(const Mesh& base, const TextPatch& patch, std::vector<bool>* te
   return out;
 }
 
-std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces) {
+void copy_base(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces) {
   // Reserve first so that neither the copy nor the additions reallocate (OpenMesh's own
   // assignment clones the property arrays at their exact size, and the first added vertex
   // would then copy them all again).
@@ -121,10 +121,18 @@ std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_ve
               base.n_faces() + more_faces);
   out.assign_connectivity(base);  // vertices, halfedges, faces and their status flags
   out.property(out.points_pph()).data_vector() = base.property(base.points_pph()).data_vector();
+}
+
+std::vector<int> unused_vertices(const Mesh& mesh) {
   std::vector<int> unused;
-  for (auto v : base.vertices())
-    if (!base.halfedge_handle(v).is_valid()) unused.push_back(v.idx());
+  for (auto v : mesh.vertices())
+    if (!mesh.halfedge_handle(v).is_valid()) unused.push_back(v.idx());
   return unused;
+}
+
+std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces) {
+  copy_base(base, out, more_vertices, more_faces);
+  return unused_vertices(base);
 }
 
 void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out, std::vector<bool>* text_faces) {

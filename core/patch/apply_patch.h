@@ -30,6 +30,10 @@ void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out,
 // returns the base's vertices no face uses; apply_patch_to_copy, given those, then does what
 // apply_patch does to that copy in the size of the patch (a text-only patch replaces it).
 std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
+// Its two halves: the copy alone, and the vertices no face uses (a pass over every vertex,
+// which a caller applying many patches to one base does once: core/project/pipeline.h).
+void copy_base(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
+std::vector<int> unused_vertices(const Mesh& mesh);
 void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
                          const std::vector<int>& base_unused, std::vector<bool>* text_faces = nullptr);
 

@@ -324,7 +324,7 @@ class BaseCopyBeside {
   BaseCopyBeside(const Mesh& base, Mesh& out) {
     // Room for a patch of this many vertices and faces; a larger one grows the arrays once.
     constexpr size_t kPatchRoom = 1 << 16;
-    tasks_.run([this, &base, &out] { unused_ = copy_base_for_patch(base, out, kPatchRoom, 2 * kPatchRoom); });
+    tasks_.run([&base, &out] { copy_base(base, out, kPatchRoom, 2 * kPatchRoom); });
   }
   ~BaseCopyBeside() {
     try {
@@ -332,15 +332,10 @@ class BaseCopyBeside {
     } catch (...) {  // the run is ending on another exception already; the copy goes with it
     }
   }
-  // The base's vertices no face uses, once the copy is made.
-  const std::vector<int>& wait() {
-    tasks_.wait();
-    return unused_;
-  }
+  void wait() { tasks_.wait(); }
 
  private:
   tbb::task_group tasks_;
-  std::vector<int> unused_;
 };
 
 // The picking BVH, with the geometry cache built into `geometry` on a oneTBB task beside it:
@@ -364,8 +359,7 @@ SurfaceQuery query_beside_geometry(const Mesh& mesh, MeshGeometry& geometry) {
 // spent waiting for it counts as the output's).
 void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside* base_copy) {
   auto t0 = Clock::now();
-  std::vector<int> unused;
-  if (base_copy) unused = base_copy->wait();
+  if (base_copy) base_copy->wait();
   std::vector<const TextPatch*> parts;
   for (const PipelineItemResult& it : result.items)
     if (!it.text_part.faces.empty()) parts.push_back(&it.text_part);
@@ -375,9 +369,9 @@ void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside*
     result.output_text_faces.assign(result.output.n_faces(), true);
   } else {
     if (!base_copy)
-      unused = copy_base_for_patch(pm.mesh, result.output, result.patch.vertices.size(),
-                                   result.patch.faces.size());
-    apply_patch_to_copy(pm.mesh, result.patch, result.output, unused, &result.output_text_faces);
+      copy_base(pm.mesh, result.output, result.patch.vertices.size(), result.patch.faces.size());
+    apply_patch_to_copy(pm.mesh, result.patch, result.output, pm.unused_vertices,
+                        &result.output_text_faces);
   }
   Report& report = result.report;
   report.times.apply_ms = ms_since(t0);
@@ -394,7 +388,8 @@ PipelineMesh::PipelineMesh(const std::filesystem::path& path, bool start_base_ch
     : load(load_mesh(path, mesh)),
       file(path.string()),
       base_check(std::make_unique<BaseCheckTask>(mesh, BaseCheckTask::ReadWhenStarted{})),
-      query(query_beside_geometry(mesh, geometry)) {
+      query(query_beside_geometry(mesh, geometry)),
+      unused_vertices(geotext::unused_vertices(mesh)) {
   if (start_base_check) base_check->start();
 }
 
@@ -403,7 +398,8 @@ PipelineMesh::PipelineMesh(const Mesh& m, std::string f, LoadReport l)
       load(std::move(l)),
       file(std::move(f)),
       base_check(std::make_unique<BaseCheckTask>(mesh, BaseCheckTask::ReadWhenStarted{})),
-      query(query_beside_geometry(mesh, geometry)) {}
+      query(query_beside_geometry(mesh, geometry)),
+      unused_vertices(geotext::unused_vertices(mesh)) {}
 
 std::shared_ptr<const PipelineMesh> make_pipeline_mesh(Mesh mesh, std::string file,
                                                        LoadReport load) {

@@ -50,6 +50,9 @@ struct PipelineMesh {
   std::unique_ptr<BaseCheckTask> base_check;
   MeshGeometry geometry;  // core/geodesic cache
   SurfaceQuery query;     // closest-point snapping and picking
+  // The base's vertices no face uses, which every output drops (apply_patch_to_copy): found
+  // once here, so that a run never passes over the whole mesh for them.
+  std::vector<int> unused_vertices;
   double load_ms = 0.0;   // reading the file and building these caches (load_pipeline_mesh)
 };
 // Builds the caches for `mesh` (garbage-collected, triangles only); the base check is not

@@ -49,6 +49,30 @@ std::string error_of(const PipelineMesh& mesh, const std::vector<ProjectItem>& i
   return "";
 }
 
+// A vertex of the base that no face uses is found once with the mesh and dropped from every
+// output, whether the copy was made beside the run or by build_output afterwards.
+TEST(Pipeline, OutputsDropTheBasesUnusedVertexFoundAtLoad) {
+  Mesh box = make_box({.size = {4, 4, 1}, .subdivisions = 8});
+  const int stray = static_cast<int>(box.n_vertices());
+  box.add_vertex(OpenMesh::Vec3d(10, 10, 10));
+  const auto pm = make_pipeline_mesh(box, "box with a stray vertex");
+  EXPECT_EQ(pm->unused_vertices, std::vector<int>{stray});
+  FontCache fonts;
+  for (bool beside : {true, false}) {
+    SCOPED_TRACE(beside ? "copy beside the run" : "copy after it");
+    PipelineOptions options;
+    options.build_output = beside;
+    PipelineResult r = run_pipeline(*pm, {item_on_top("LO", 0.0, 0.05)}, fonts, options);
+    if (!beside) build_output(*pm, r);
+    ASSERT_GT(r.output.n_faces(), box.n_faces());
+    for (auto v : r.output.vertices()) {
+      EXPECT_TRUE(r.output.halfedge_handle(v).is_valid()) << "output vertex " << v.idx() << " is unused";
+      const auto p = r.output.point(v);
+      EXPECT_FALSE(p[0] == 10 && p[1] == 10 && p[2] == 10) << "the stray vertex is still there";
+    }
+  }
+}
+
 TEST(Pipeline, EmbossEngraveImprintOnAClosedBoxStayClosed) {
   FontCache fonts;
   for (double d : {0.05, -0.05, 0.0}) {
