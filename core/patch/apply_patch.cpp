@@ -130,14 +130,9 @@ std::vector<int> unused_vertices(const Mesh& mesh) {
   return unused;
 }
 
-std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces) {
-  copy_base(base, out, more_vertices, more_faces);
-  return unused_vertices(base);
-}
-
 void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out, std::vector<bool>* text_faces) {
-  std::vector<int> unused;
-  if (!patch.text_only) unused = copy_base_for_patch(base, out, patch.vertices.size(), patch.faces.size());
+  if (!patch.text_only) copy_base(base, out, patch.vertices.size(), patch.faces.size());
+  const std::vector<int> unused = patch.text_only ? std::vector<int>{} : unused_vertices(base);
   apply_patch_to_copy(base, patch, out, unused, text_faces);
 }
 

@@ -25,13 +25,12 @@ void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out,
                  std::vector<bool>* text_faces = nullptr);
 
 // apply_patch in two steps, so that the copy (the O(mesh) part) can run before the patch is
-// known, beside its build: copy_base_for_patch puts the base's arrays into `out` with room
-// for that many more vertices and faces (a larger patch only makes the arrays grow once) and
-// returns the base's vertices no face uses; apply_patch_to_copy, given those, then does what
-// apply_patch does to that copy in the size of the patch (a text-only patch replaces it).
-std::vector<int> copy_base_for_patch(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
-// Its two halves: the copy alone, and the vertices no face uses (a pass over every vertex,
-// which a caller applying many patches to one base does once: core/project/pipeline.h).
+// known, beside its build: copy_base puts the base's arrays into `out` with room for that
+// many more vertices and faces (a larger patch only makes the arrays grow once);
+// apply_patch_to_copy, given the base's vertices no face uses (unused_vertices: a pass over
+// every vertex, which a caller applying many patches to one base makes once,
+// core/project/pipeline.h), then does what apply_patch does to that copy in the size of the
+// patch (a text-only patch replaces it).
 void copy_base(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
 std::vector<int> unused_vertices(const Mesh& mesh);
 void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,

@@ -246,7 +246,8 @@ TEST(ApplyPatch, CopyFirstThenPatchIsTheSameMesh) {
   for (size_t room : {size_t{0}, size_t{1}, size_t{100000}}) {
     SCOPED_TRACE(room);
     Mesh out;
-    const std::vector<int> unused = copy_base_for_patch(base, out, room, room);
+    copy_base(base, out, room, room);
+    const std::vector<int> unused = unused_vertices(base);
     EXPECT_EQ(out.n_faces(), base.n_faces());
     EXPECT_EQ(unused, std::vector<int>{base_unused});
     std::vector<bool> text;
