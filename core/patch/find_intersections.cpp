@@ -14,7 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
+#include <vector>
 
 #include "core/base/errors.h"
 #include "core/patch/separated_fans.h"
@@ -198,6 +200,58 @@ auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& o
   };
 }
 
+// Sort and sweep: the boxes sorted by their low end along the axis in which the set is
+// widest, each compared with the boxes whose low end lies in its own span there. On a
+// patch and its context (a piece of surface, its boxes a few edges long) that is a few
+// dozen comparisons per box, in flat arrays and without branches: the largest glyph group
+// of "GeoText" on the 346k-face armadillo (2,083 boxes) takes ~0.3 ms against ~0.85 for
+// CGAL's segment tree (docs/BENCHMARKS.md). Whole meshes would compare far more (a slab
+// across the mesh per box): when the comparisons would pass kMaxSweepPerBox per box, or a
+// coordinate is not finite, nothing is reported and false returned, for the tree instead
+// (which also takes every set of kSplitAt boxes or more).
+// Every pair whose closed boxes meet is reported once, as the tree reports it.
+constexpr size_t kMaxSweepPerBox = 256;
+
+template <class Report>
+bool sweep_pairs(std::vector<const Box*>& boxes, Report report) {
+  const size_t n = boxes.size();
+  double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+  for (const Box* b : boxes)
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], b->min_coord(d)), hi[d] = std::max(hi[d], b->max_coord(d));
+  for (int d = 0; d < 3; ++d)
+    if (!std::isfinite(lo[d]) || !std::isfinite(hi[d])) return n < 2;
+  const int axis = hi[0] - lo[0] >= hi[1] - lo[1] && hi[0] - lo[0] >= hi[2] - lo[2] ? 0
+                   : hi[1] - lo[1] >= hi[2] - lo[2]                                 ? 1
+                                                                                    : 2;
+  const int u = (axis + 1) % 3, w = (axis + 2) % 3;
+  std::sort(boxes.begin(), boxes.end(),
+            [axis](const Box* a, const Box* b) { return a->min_coord(axis) < b->min_coord(axis); });
+  std::vector<double> low(n), high(n), u0(n), u1(n), w0(n), w1(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Box* b = boxes[i];
+    low[i] = b->min_coord(axis), high[i] = b->max_coord(axis);
+    u0[i] = b->min_coord(u), u1[i] = b->max_coord(u), w0[i] = b->min_coord(w), w1[i] = b->max_coord(w);
+  }
+  std::vector<uint32_t> end(n);
+  size_t comparisons = 0;
+  for (size_t i = 0; i < n; ++i) {
+    end[i] = static_cast<uint32_t>(std::upper_bound(low.begin() + i + 1, low.end(), high[i]) - low.begin());
+    comparisons += end[i] - i - 1;
+  }
+  if (comparisons > kMaxSweepPerBox * n) return false;
+  std::vector<uint32_t> hit(n);
+  for (size_t i = 0; i < n; ++i) {
+    const double a0 = u0[i], a1 = u1[i], b0 = w0[i], b1 = w1[i];
+    size_t k = 0;
+    for (uint32_t j = static_cast<uint32_t>(i + 1); j < end[i]; ++j) {
+      hit[k] = j;  // kept when it meets box i
+      k += (u0[j] <= a1) & (a0 <= u1[j]) & (w0[j] <= b1) & (b0 <= w1[j]);
+    }
+    for (size_t m = 0; m < k; ++m) report(boxes[i], boxes[hit[m]]);
+  }
+  return true;
+}
+
 // Fewer boxes than this are searched in one piece, a mesh's or a patch's alone; a patch and
 // its context with at least kSplitPatchAt are cut once when asked (find_intersections' `cut`).
 constexpr size_t kSplitAt = 20000;
@@ -218,9 +272,9 @@ void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::ato
                 int depth, PairList& out, Tested tested = every_pair, size_t split_at = kSplitAt) {
   if (depth == 0 || boxes.size() < split_at) {
     size_t candidates = 0;
-    CGAL::box_self_intersection_d(boxes.begin(), boxes.end(),
-                                  collect_into(soup, cancel, out, candidates, tested),
-                                  cutoff_for(boxes.size()));
+    const auto collect = collect_into(soup, cancel, out, candidates, tested);
+    if (boxes.size() >= kSplitAt || !sweep_pairs(boxes, collect))
+      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), collect, cutoff_for(boxes.size()));
     return;
   }
   const auto mid = boxes.begin() + static_cast<std::ptrdiff_t>(boxes.size() / 2);
@@ -346,9 +400,9 @@ std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec
   for (const Box& b : boxes) box_ptr.push_back(&b);
   size_t candidates = 0;
   const auto of_two_groups = [&group](int a, int b) { return group[a] != group[b]; };
-  CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(),
-                                collect_into(soup, cancel, out, candidates, of_two_groups),
-                                cutoff_for(box_ptr.size()));
+  const auto collect = collect_into(soup, cancel, out, candidates, of_two_groups);
+  if (box_ptr.size() >= kSplitAt || !sweep_pairs(box_ptr, collect))
+    CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(), collect, cutoff_for(box_ptr.size()));
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

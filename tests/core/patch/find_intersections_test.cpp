@@ -335,5 +335,44 @@ TEST(FindIntersections, ACutPatchSearchFindsThePairsOfOneSearch) {
   for (auto [a, b] : whole) EXPECT_GE(b, first);  // no pair of two context faces
 }
 
+
+// Triangles with no shared corner meet exactly when CGAL's triangle test says so, closed
+// boxes that only touch included: every pair of a soup on an integer grid (many boxes and
+// triangles touching exactly), against a test of all pairs. Small triangles (a few dozen
+// boxes overlap each along any axis: the sorted sweep) and long ones through one small
+// region (each box meets nearly all: the segment tree) alike.
+TEST(FindIntersections, EveryPairOfASoupThatMeetsIsFound) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  for (const auto& [spread, reach] : {std::pair{12, 2}, std::pair{4, 40}}) {
+    std::mt19937 rng(7 + reach);
+    std::uniform_int_distribution<int> at(0, spread), step(-reach, reach);
+    std::vector<Vec3> pos;
+    Tris tris;
+    std::vector<K::Triangle_3> cgal;
+    while (tris.size() < 700) {
+      const Vec3 c(at(rng), at(rng), at(rng));
+      const Vec3 a = c + Vec3(step(rng), step(rng), step(rng)), b = c + Vec3(step(rng), step(rng), step(rng));
+      const K::Triangle_3 t({c.x, c.y, c.z}, {a.x, a.y, a.z}, {b.x, b.y, b.z});
+      if (t.is_degenerate()) continue;
+      const int first = static_cast<int>(pos.size());
+      pos.insert(pos.end(), {c, a, b});
+      tris.push_back({first, first + 1, first + 2});
+      cgal.push_back(t);
+    }
+    Pairs want;
+    for (int i = 0; i < static_cast<int>(cgal.size()); ++i)
+      for (int j = i + 1; j < static_cast<int>(cgal.size()); ++j)
+        if (CGAL::do_intersect(cgal[i], cgal[j])) want.push_back({i, j});
+    ASSERT_GT(want.size(), 200u) << "reach " << reach;
+    EXPECT_EQ(find_intersections(pos, tris), want) << "reach " << reach;
+    // A context of the first half: only pairs with a triangle of the second.
+    const int first_tested = static_cast<int>(tris.size() / 2);
+    Pairs tested;
+    for (auto [a, b] : want)
+      if (b >= first_tested) tested.push_back({a, b});
+    EXPECT_EQ(find_intersections(pos, tris, first_tested), tested) << "reach " << reach;
+  }
+}
+
 }  // namespace
 }  // namespace geotext
