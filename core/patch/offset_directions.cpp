@@ -19,9 +19,15 @@ Vec3 centroid(const MeshGeometry& geom, int f) {
 
 SmoothedNormals smooth_face_normals(const MeshGeometry& geom, const std::vector<int>& faces,
                                     const SmoothNormalsOptions& options) {
-  // Faces within reach, by a Dijkstra over face adjacency from the text's faces.
+  // Faces within reach, by a Dijkstra over face adjacency from the text's faces. Centroid
+  // to centroid overstates the distance by up to an edge at either end: the margin is the
+  // text's own longest edge, twice. The mesh's longest edge would be the same bound on an
+  // even mesh, but one long face anywhere (a CAD part's big flat) would make every text's
+  // reach that long, and the walk cover most of the mesh.
   const double h = std::max(geom.mean_edge_length, 1e-300);
-  const double reach = 2.0 * options.radius + 2.0 * geom.max_edge_length;
+  double longest = 0.0;
+  for (int f : faces) longest = std::max({longest, geom.edge_length[f][0], geom.edge_length[f][1], geom.edge_length[f][2]});
+  const double reach = 2.0 * options.radius + 2.0 * longest;
   IndexMap local(4 * faces.size());  // base face -> local index
   std::vector<int> face_of;
   std::vector<double> dist;

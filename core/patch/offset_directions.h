@@ -22,8 +22,9 @@ struct SmoothNormalsOptions {
 };
 
 // Face normals diffused over the faces within about 2 x radius of `faces` (measured over the
-// surface, centroid to centroid); the surface beyond takes no part, so the far side of a
-// thin part never does. `normal` per face reached (area-weighted, not unit); `local` maps a
+// surface, centroid to centroid, with twice the longest edge of `faces` to spare); the surface
+// beyond takes no part, so the far side of a thin part never does, and the cost follows the
+// text, not the mesh's largest face. `normal` per face reached (area-weighted, not unit); `local` maps a
 // base face to its index there, `adjacent` gives each reached face's neighbours across its
 // edges by that index (-1: no neighbour, or one not reached), in geom.neighbor's order.
 struct SmoothedNormals {

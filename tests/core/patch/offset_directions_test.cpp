@@ -133,5 +133,30 @@ TEST(SmoothedNormalsAt, AreTheKernelSumOverEveryFaceWithinIt) {
   EXPECT_GT(outside, 0);
 }
 
+
+// The diffusion reaches about 2 x radius around the text, however long the longest face of
+// the mesh: a fine plane, alone and with one huge triangle of its own far away, reaches the
+// same few faces around its centre.
+TEST(SmoothFaceNormals, ReachFollowsTheTextNotTheMeshsLongestEdge) {
+  PlaneOptions po;
+  po.res_x = po.res_y = 40;  // cells of 0.025
+  const Mesh plane = make_plane(po);
+  Mesh with_far_face = plane;
+  const auto a = with_far_face.add_vertex({0, 0, 10}), b = with_far_face.add_vertex({50, 0, 10}),
+             c = with_far_face.add_vertex({0, 50, 10});
+  ASSERT_TRUE(with_far_face.add_face(a, b, c).is_valid());
+  const MeshGeometry alone = make_mesh_geometry(plane), far = make_mesh_geometry(with_far_face);
+  ASSERT_GT(far.max_edge_length, 1000 * alone.max_edge_length);
+  std::vector<int> centre;
+  for (int f = 0; f < alone.num_faces; ++f)
+    if (glm::length(point_in(alone, f, 1.0 / 3, 1.0 / 3)) < 0.03) centre.push_back(f);
+  ASSERT_FALSE(centre.empty());
+  SmoothNormalsOptions so;
+  so.radius = 0.05;
+  const size_t reached = smooth_face_normals(alone, centre, so).local.size();
+  EXPECT_LT(reached, static_cast<size_t>(alone.num_faces) / 10);
+  EXPECT_EQ(smooth_face_normals(far, centre, so).local.size(), reached);
+}
+
 }  // namespace
 }  // namespace geotext
