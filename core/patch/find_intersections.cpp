@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -117,6 +118,39 @@ bool apart_in_projection_at_edge(const Point& p, const Point& q, const Point& r,
   return side_r != CGAL::COLLINEAR && side_s != CGAL::COLLINEAR && side_r != side_s;
 }
 
+// True when p, q and r lie strictly on one side of the plane through a, b and c, certain in
+// double arithmetic; false when they do not or when a sign is in doubt (the exact test then
+// decides). Each sign is that of orient3d's determinant, taken only beyond Shewchuk's error
+// bound for it ("Adaptive precision floating-point arithmetic and fast robust geometric
+// predicates", 1997, orient3d's errboundA): the same expression shape, a rounded difference
+// times a difference of two products of rounded differences, three times summed, with the
+// plane's minors computed once for the three points where three orientation calls would
+// compute them three times.
+bool beyond_plane(const Point& a, const Point& b, const Point& c, const Point& p, const Point& q,
+                  const Point& r) {
+  constexpr double eps = 0.5 * std::numeric_limits<double>::epsilon();  // 2^-53
+  constexpr double bound_factor = (7.0 + 56.0 * eps) * eps;
+  const double ux = b.x() - a.x(), uy = b.y() - a.y(), uz = b.z() - a.z();
+  const double vx = c.x() - a.x(), vy = c.y() - a.y(), vz = c.z() - a.z();
+  const double x1 = uy * vz, x2 = uz * vy, y1 = uz * vx, y2 = ux * vz, z1 = ux * vy, z2 = uy * vx;
+  const double nx = x1 - x2, ny = y1 - y2, nz = z1 - z2;
+  const double mx = std::abs(x1) + std::abs(x2), my = std::abs(y1) + std::abs(y2),
+               mz = std::abs(z1) + std::abs(z2);
+  int side = 0;
+  for (const Point* s : {&p, &q, &r}) {
+    const double wx = s->x() - a.x(), wy = s->y() - a.y(), wz = s->z() - a.z();
+    const double det = wx * nx + wy * ny + wz * nz;
+    const double permanent = std::abs(wx) * mx + std::abs(wy) * my + std::abs(wz) * mz;
+    // Far below any mesh's scale the products could lose bits to underflow: no answer there.
+    if (!(permanent > 1e-200)) return false;
+    const double bound = bound_factor * permanent;
+    const int sign = det > bound ? 1 : -det > bound ? -1 : 0;
+    if (sign == 0 || (side != 0 && sign != side)) return false;
+    side = sign;
+  }
+  return true;
+}
+
 // True when triangles a and b (non-degenerate) intersect beyond the corners they share.
 bool pair_intersects(const Soup& soup, int a, int b) {
   const auto& ta = (*soup.triangles)[a];
@@ -173,6 +207,13 @@ bool pair_intersects(const Soup& soup, int a, int b) {
     }
     const auto o3 = CGAL::orientation(v, b1, b2, a1), o4 = CGAL::orientation(v, b1, b2, a2);
     if (o3 == o4 && o3 != CGAL::COPLANAR) return false;
+  }
+  if (shared == 0) {
+    // Most pairs that share no corner are neighbours' neighbours on one smooth sheet: each
+    // wholly on one side of the other's plane.
+    const Point &a0 = soup.at(a, 0), &a1 = soup.at(a, 1), &a2 = soup.at(a, 2);
+    const Point &b0 = soup.at(b, 0), &b1 = soup.at(b, 1), &b2 = soup.at(b, 2);
+    if (beyond_plane(a0, a1, a2, b0, b1, b2) || beyond_plane(b0, b1, b2, a0, a1, a2)) return false;
   }
   const K::Triangle_3 A(soup.at(a, 0), soup.at(a, 1), soup.at(a, 2));
   const K::Triangle_3 B(soup.at(b, 0), soup.at(b, 1), soup.at(b, 2));

@@ -374,5 +374,46 @@ TEST(FindIntersections, EveryPairOfASoupThatMeetsIsFound) {
   }
 }
 
+
+// Triangles that share no corner, all within a few units in the last place of one tilted
+// plane and crossing each other in it: whether a pair meets turns on the last bits of the
+// coordinates, which plain double arithmetic gets wrong. Every pair against CGAL's exact
+// triangle test.
+TEST(FindIntersections, NearlyCoplanarPairsAreDecidedExactly) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> at(0.0, 1.0), hair(-3e-16, 3e-16);
+  std::vector<Vec3> pos;
+  Tris tris;
+  std::vector<K::Triangle_3> cgal;
+  while (tris.size() < 300) {
+    const Vec3 c(at(rng), at(rng), 0.0);
+    Vec3 p[3];
+    for (int k = 0; k < 3; ++k) {
+      p[k] = c + 0.2 * Vec3(at(rng) - 0.5, at(rng) - 0.5, 0.0);
+      p[k].z = 0.5 + 0.3 * p[k].x + 0.2 * p[k].y + hair(rng);  // a tilted plane: rounding everywhere
+    }
+    const K::Triangle_3 t({p[0].x, p[0].y, p[0].z}, {p[1].x, p[1].y, p[1].z}, {p[2].x, p[2].y, p[2].z});
+    if (t.is_degenerate()) continue;
+    const int first = static_cast<int>(pos.size());
+    pos.insert(pos.end(), {p[0], p[1], p[2]});
+    tris.push_back({first, first + 1, first + 2});
+    cgal.push_back(t);
+  }
+  Pairs want;
+  int apart = 0;
+  for (int i = 0; i < static_cast<int>(cgal.size()); ++i)
+    for (int j = i + 1; j < static_cast<int>(cgal.size()); ++j) {
+      if (CGAL::do_intersect(cgal[i], cgal[j])) {
+        want.push_back({i, j});
+      } else if (CGAL::do_overlap(cgal[i].bbox(), cgal[j].bbox())) {
+        ++apart;
+      }
+    }
+  ASSERT_GT(want.size(), 100u);
+  ASSERT_GT(apart, 100);  // pairs whose boxes meet but which do not: some just miss
+  EXPECT_EQ(find_intersections(pos, tris), want);
+}
+
 }  // namespace
 }  // namespace geotext
