@@ -25,13 +25,13 @@ using OpenMesh::VertexHandle;
 
 // Needle tips of T_F, then pieces of T_F (connected across interior edges) thinner than
 // min_width on average, leave T_F (LabelOptions::min_piece_width), named in warnings.
-void drop_slivers(TextRegion& out, const EdgeTable& region_tri, const std::vector<const MappedContour*>& contours,
-                  const EdgeTable& contour_on, double min_width) {
+void drop_slivers(TextRegion& out, const std::vector<std::array<int, 3>>& across,
+                  const std::vector<const MappedContour*>& contours, const EdgeTable& contour_on,
+                  double min_width) {
   const int R = static_cast<int>(out.triangles.size());
   auto pos = [&](int v) { return out.vertices[v].position; };
   auto on_boundary = [&](int tri, int k) {  // edge k of a T_F triangle borders no T_F triangle
-    const auto& t = out.triangles[tri];
-    const int n = region_tri.find(t[(k + 1) % 3], t[k]);
+    const int n = across[tri][k];
     return n < 0 || !out.inside[n];
   };
   // Spikes first: a triangle of T_F with two boundary edges that is thinner than min_width
@@ -80,7 +80,7 @@ void drop_slivers(TextRegion& out, const EdgeTable& region_tri, const std::vecto
       area += 0.5 * glm::length(glm::cross(pos(t[1]) - pos(t[0]), pos(t[2]) - pos(t[0])));
       for (int k = 0; k < 3; ++k) {
         const int u = t[k], v = t[(k + 1) % 3];
-        const int n = region_tri.find(v, u);
+        const int n = across[piece[q]][k];
         if (n >= 0 && out.inside[n]) {
           if (!seen[n]) seen[n] = 1, piece.push_back(n);
           continue;
@@ -393,8 +393,13 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
   out.inside.resize(R);
   for (int i = 0; i < R; ++i) out.inside[i] = out.winding[i] != 0;
 
+  // The triangle across each edge of each region triangle (-1: none), looked up once: the
+  // passes below ask about every edge of every text triangle, some several times.
   const EdgeTable region_tri = EdgeTable::of_triangles(static_cast<int>(out.vertices.size()), out.triangles);
-  if (opt.min_piece_width > 0) drop_slivers(out, region_tri, contours, contour_on, opt.min_piece_width);
+  std::vector<std::array<int, 3>> across(R);
+  for (int i = 0; i < R; ++i)
+    for (int k = 0; k < 3; ++k) across[i][k] = region_tri.find(out.triangles[i][(k + 1) % 3], out.triangles[i][k]);
+  if (opt.min_piece_width > 0) drop_slivers(out, across, contours, contour_on, opt.min_piece_width);
   for (int i = 0; i < R; ++i) out.text_triangle_count += out.inside[i];
 
   // Boundary of T_F and V_pair.
@@ -404,9 +409,9 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
     if (!out.inside[i]) continue;
     for (int k = 0; k < 3; ++k) {
       int u = out.triangles[i][k], v = out.triangles[i][(k + 1) % 3];
-      const int across = region_tri.find(v, u);
-      if (across >= 0 && out.inside[across]) continue;
-      bool outer = across >= 0;
+      const int n = across[i][k];
+      if (n >= 0 && out.inside[n]) continue;
+      bool outer = n >= 0;
       if (!outer && out.vertices[u].kind == CutVertexKind::Vertex &&
           out.vertices[v].kind == CutVertexKind::Vertex) {
         auto h = mesh.find_halfedge(VertexHandle(out.vertices[v].base_vertex),
@@ -437,7 +442,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
       int i = comp[q];
       if (contour < 0) contour = comp_contour[i];
       for (int k = 0; k < 3; ++k) {
-        const int n = region_tri.find(out.triangles[i][(k + 1) % 3], out.triangles[i][k]);
+        const int n = across[i][k];
         if (n < 0 || !out.inside[n] || seen[n]) continue;
         seen[n] = 1;
         comp.push_back(n);
