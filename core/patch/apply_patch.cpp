@@ -1,8 +1,8 @@
 // Applying a text patch (see the header).
 //
 // The output is the base's connectivity copied array by array (OpenMesh's kernel copy, about
-// memcpy speed), the replaced faces deleted, the patch's vertices and faces added with
-// add_face (a halfedge search per face, but only for the patch), and then the holes the
+// memcpy speed), the replaced faces deleted, the patch's vertices and faces added (in one
+// pass where they fill the hole exactly, core/mesh/stitch_faces.h), and then the holes the
 // deletions left closed by moving the last live element of each kind into each hole. Only
 // the moved elements' neighbours are rewritten, so apart from the copy the cost is the size
 // of the patch; OpenMesh's garbage_collection would rewrite every handle of the mesh.
@@ -11,7 +11,10 @@
 #include <algorithm>
 #include <string>
 
+#include <tbb/parallel_invoke.h>
+
 #include "core/base/errors.h"
+#include "core/mesh/stitch_faces.h"
 
 namespace geotext {
 namespace {
@@ -149,30 +152,38 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
                  "apply_patch_to_copy: the output does not hold a copy of the base");
   const int nf = static_cast<int>(base.n_faces()), nb = static_cast<int>(base.n_vertices());
   std::vector<int> replaced = patch.replaced_faces;
-  std::sort(replaced.begin(), replaced.end());
-  replaced.erase(std::unique(replaced.begin(), replaced.end()), replaced.end());
-
   // The edges that can lose both faces are among the replaced faces' edges, the vertices
   // that can lose every face among their corners.
   std::vector<int> edge_holes, vertex_holes;
-  edge_holes.reserve(3 * replaced.size());
-  vertex_holes.reserve(3 * replaced.size() + base_unused.size() + patch.vertices.size());
-  for (int f : replaced)
-    for (auto h : out.fh_range(FaceHandle(f))) {
-      edge_holes.push_back(h.edge().idx());
-      vertex_holes.push_back(h.to().idx());
-    }
-  for (int f : replaced) out.delete_face(FaceHandle(f), false);
+  auto delete_replaced = [&] {
+    std::sort(replaced.begin(), replaced.end());
+    replaced.erase(std::unique(replaced.begin(), replaced.end()), replaced.end());
+    edge_holes.reserve(3 * replaced.size());
+    vertex_holes.reserve(3 * replaced.size() + base_unused.size() + patch.vertices.size());
+    for (int f : replaced)
+      for (auto h : out.fh_range(FaceHandle(f))) {
+        edge_holes.push_back(h.edge().idx());
+        vertex_holes.push_back(h.to().idx());
+      }
+    for (int f : replaced) out.delete_face(FaceHandle(f), false);
+  };
+  // The patch faces' own plan for the one-pass stitch needs no mesh: it is made on the other
+  // core while the replaced faces are deleted.
+  StitchPlan plan;
+  tbb::parallel_invoke([&] { plan = plan_stitch(patch.faces); }, delete_replaced);
 
   auto fail = [&](const std::string& what) {
     out.clear();
     GEOTEXT_ASSERT(false, what);
   };
   for (const Vec3& p : patch.vertices) out.add_vertex(to_om(p));  // patch index == mesh index
-  for (const auto& t : patch.faces) {
-    auto f = out.add_face(VertexHandle(t[0]), VertexHandle(t[1]), VertexHandle(t[2]));
-    if (!f.is_valid()) fail("apply_patch: a face could not be stitched (non-manifold patch)");
-  }
+  // Mostly the patch fills the replaced faces' hole exactly, in one pass; otherwise (a rim on
+  // the mesh's own boundary, a vertex with two gaps) add_face re-links or refuses face by face.
+  if (!stitch_faces(out, patch.faces, plan))
+    for (const auto& t : patch.faces) {
+      auto f = out.add_face(VertexHandle(t[0]), VertexHandle(t[1]), VertexHandle(t[2]));
+      if (!f.is_valid()) fail("apply_patch: a face could not be stitched (non-manifold patch)");
+    }
 
   std::sort(edge_holes.begin(), edge_holes.end());
   edge_holes.erase(std::unique(edge_holes.begin(), edge_holes.end()), edge_holes.end());
