@@ -411,9 +411,9 @@ void Builder::cut_face(int f) {
 
 }  // namespace
 
-int vertex_of_base(std::unordered_map<int, int>& vertex_of_base, std::vector<CutVertex>& vertices,
-                   const Mesh& mesh, int v) {
-  auto [it, fresh] = vertex_of_base.emplace(v, static_cast<int>(vertices.size()));
+int vertex_of_base(IndexMap& vertex_of_base, std::vector<CutVertex>& vertices, const Mesh& mesh, int v) {
+  const auto [at, fresh] = vertex_of_base.emplace(v, static_cast<int>(vertices.size()));
+  const int index = *at;
   if (fresh) {
     CutVertex cv;
     cv.kind = CutVertexKind::Vertex;
@@ -421,7 +421,7 @@ int vertex_of_base(std::unordered_map<int, int>& vertex_of_base, std::vector<Cut
     cv.position = point(mesh, v);
     vertices.push_back(cv);
   }
-  return it->second;
+  return index;
 }
 
 CutOverlay embed_contours(const Mesh& mesh, const std::vector<const MappedContour*>& contours,

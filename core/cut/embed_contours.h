@@ -10,9 +10,9 @@
 #pragma once
 
 #include <array>
-#include <unordered_map>
 #include <vector>
 
+#include "core/base/index_map.h"
 #include "core/base/types.h"
 #include "core/layout/mapped_text.h"
 #include "core/mesh/mesh.h"
@@ -65,7 +65,7 @@ struct CutOverlay {
   std::vector<int> touched_faces;       // sorted base faces replaced by `triangles`
   std::vector<CutTriangle> triangles;   // the retriangulated touched faces
   std::vector<CutSegment> segments;     // every contour piece, including pieces on base edges
-  std::unordered_map<int, int> vertex_of_base;  // base vertex -> overlay vertex, where one exists
+  IndexMap vertex_of_base;  // base vertex -> overlay vertex, where one exists
   int contour_count = 0;
   CutStats stats;
 };
@@ -77,7 +77,7 @@ CutOverlay embed_contours(const Mesh& mesh, const std::vector<const MappedContou
 
 // The vertex for base vertex v in `vertices`, appending it (and recording it in
 // `vertex_of_base`) if needed.
-int vertex_of_base(std::unordered_map<int, int>& vertex_of_base, std::vector<CutVertex>& vertices,
+int vertex_of_base(IndexMap& vertex_of_base, std::vector<CutVertex>& vertices,
                    const Mesh& mesh, int v);
 // The overlay vertex for base vertex v, creating it if needed.
 inline int overlay_vertex_of_base(CutOverlay& overlay, const Mesh& mesh, int v) {

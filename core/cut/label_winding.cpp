@@ -7,7 +7,6 @@
 #include <deque>
 #include <numeric>
 #include <set>
-#include <unordered_map>
 
 #include "core/base/edge_key.h"
 #include "core/base/edge_table.h"
@@ -250,28 +249,45 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
 
   out.explored_faces = static_cast<int>(region_of.size());
   // Compact region roots into graph nodes.
-  std::unordered_map<int, int> node_of_root;
+  IndexMap node_of_root;
   std::vector<int> root_of_node;
   auto graph_node = [&](int x) {
     if (x >= 0) return x;
     const int region = region_of.find(-1 - x);
     GEOTEXT_ASSERT(region >= 0, "label_winding: a linked face was never explored");
     int root = uf.find(region);
-    auto [it, fresh] = node_of_root.emplace(root, T + static_cast<int>(root_of_node.size()));
+    const auto [at, fresh] = node_of_root.emplace(root, T + static_cast<int>(root_of_node.size()));
+    const int node = *at;
     if (fresh) root_of_node.push_back(root);
-    return it->second;
+    return node;
   };
   for (auto& l : links) {
     l.l = graph_node(l.l);
     l.r = graph_node(l.r);
   }
   const int N = T + static_cast<int>(root_of_node.size());
-  std::vector<std::vector<std::pair<int, int>>> adj(N);  // (neighbour, w(nb) - w(self))
-  std::vector<std::vector<int>> node_contours(N);  // contours on the links of each node
+  // Each node's links in rows of one array (a node's in the links' order), and the contours on
+  // the links of each node: a vector per node would cost a few allocations per triangle.
+  std::vector<int> adj_start(N + 1, 0), contour_start(N + 1, 0);
   for (const auto& l : links) {
-    adj[l.l].push_back({l.r, -l.j});
-    adj[l.r].push_back({l.l, l.j});
-    if (l.contour >= 0) node_contours[l.l].push_back(l.contour);
+    ++adj_start[l.l + 1];
+    ++adj_start[l.r + 1];
+    if (l.contour >= 0) ++contour_start[l.l + 1];
+  }
+  for (int n = 0; n < N; ++n) {
+    adj_start[n + 1] += adj_start[n];
+    contour_start[n + 1] += contour_start[n];
+  }
+  std::vector<std::pair<int, int>> adj(adj_start[N]);  // (neighbour, w(nb) - w(self))
+  std::vector<int> node_contour(contour_start[N]);
+  {
+    std::vector<int> adj_at(adj_start.begin(), adj_start.end() - 1);
+    std::vector<int> contour_at_node(contour_start.begin(), contour_start.end() - 1);
+    for (const auto& l : links) {
+      adj[adj_at[l.l]++] = {l.r, -l.j};
+      adj[adj_at[l.r]++] = {l.l, l.j};
+      if (l.contour >= 0) node_contour[contour_at_node[l.l]++] = l.contour;
+    }
   }
   auto tri_area = [&](int i) {
     const auto& t = ov.triangles[i].v;
@@ -291,15 +307,17 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
 
   std::vector<int> w(N, 0);
   std::vector<uint8_t> done(N, 0);
+  std::vector<int> comp;
   for (int s = 0; s < N; ++s) {
     if (done[s]) continue;
-    std::vector<int> comp{s};
+    comp.assign(1, s);
     done[s] = 1;
     w[s] = 0;
     bool conflict = false;
     for (size_t q = 0; q < comp.size(); ++q) {
       int x = comp[q];
-      for (auto [y, d] : adj[x]) {
+      for (int k = adj_start[x]; k < adj_start[x + 1]; ++k) {
+        const auto [y, d] = adj[k];
         if (!done[y]) {
           done[y] = 1;
           w[y] = w[x] + d;
@@ -319,7 +337,8 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
     if (conflict) {
       out.winding_consistent = false;
       for (int x : comp)
-        for (int c : node_contours[x]) out.inconsistent_contours.push_back(c);
+        for (int k = contour_start[x]; k < contour_start[x + 1]; ++k)
+          out.inconsistent_contours.push_back(node_contour[k]);
     }
     bool fallback = ref < 0;
     if (fallback) {
@@ -364,7 +383,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
 
   // Assemble the region: overlay triangles, then enclosed untouched faces.
   out.vertices = ov.vertices;
-  std::unordered_map<int, int> region_of_base = ov.vertex_of_base;
+  IndexMap region_of_base = ov.vertex_of_base;
   auto region_vertex = [&](int v) { return vertex_of_base(region_of_base, out.vertices, mesh, v); };
   for (int i = 0; i < T; ++i) {
     out.triangles.push_back(ov.triangles[i].v);
@@ -373,9 +392,9 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
   }
   std::vector<int> enclosed;
   region_of.for_each([&](int f, int r) {
-    auto it = node_of_root.find(uf.find(r));
-    if (it == node_of_root.end() || w[it->second] == 0) return;
-    if (node_outside[it->second]) return;  // inconsistent: already reported
+    const int node = node_of_root.find(uf.find(r));
+    if (node < 0 || w[node] == 0) return;
+    if (node_outside[node]) return;  // inconsistent: already reported
     enclosed.push_back(f);
   });
   std::sort(enclosed.begin(), enclosed.end());
@@ -383,7 +402,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
     auto c = face_corners(mesh, FaceHandle(f));
     out.triangles.push_back({region_vertex(c[0]), region_vertex(c[1]), region_vertex(c[2])});
     out.source_face.push_back(f);
-    out.winding.push_back(w[node_of_root.at(uf.find(region_of.find(f)))]);
+    out.winding.push_back(w[node_of_root.find(uf.find(region_of.find(f)))]);
   }
   out.enclosed_base_faces = static_cast<int>(enclosed.size());
   out.replaced_faces = ov.touched_faces;
@@ -435,7 +454,7 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
   std::vector<uint8_t> seen(R, 0);
   for (int s = 0; s < R; ++s) {
     if (!out.inside[s] || seen[s]) continue;
-    std::vector<int> comp{s};
+    comp.assign(1, s);
     seen[s] = 1;
     int contour = -1;
     for (size_t q = 0; q < comp.size(); ++q) {

@@ -108,13 +108,13 @@ TEST(EmbedContours, PointsWithinToleranceSnapToVerticesAndEdges) {
   fx.polygon(at_height({{-1.5, -1.5}, {1.0 + 1e-9, -1.0}, {2.0 - 1e-9, 1.5}}, 0));
   CutOverlay ov = embed_contours(m, fx.all());
   EXPECT_GE(ov.stats.snapped_to_vertex, 1);
-  bool has_vertex = ov.vertex_of_base.count(
-      [&] {
-        for (auto v : m.vertices())
-          if (glm::length(to_glm(m.point(v)) - Vec3(1, -1, 0)) < 1e-12) return v.idx();
-        return -1;
-      }()) > 0;
-  EXPECT_TRUE(has_vertex);
+  const int corner = [&] {
+    for (auto v : m.vertices())
+      if (glm::length(to_glm(m.point(v)) - Vec3(1, -1, 0)) < 1e-12) return v.idx();
+    return -1;
+  }();
+  ASSERT_GE(corner, 0);
+  EXPECT_TRUE(ov.vertex_of_base.contains(corner));
   for (const auto& t : ov.triangles)
     EXPECT_GT(tri_area_z(ov.vertices[t.v[0]].position, ov.vertices[t.v[1]].position,
                          ov.vertices[t.v[2]].position), 1e-6);
