@@ -130,9 +130,10 @@ bool find_strip(const MeshGeometry& geom, const SurfacePoint& a, const SurfacePo
     result.failure = "shortest path: the points lie on different connected components";
     return false;
   }
-  strip.clear();
-  for (int f = goal; f >= 0; f = s.find(f)->parent) strip.push_back(f);
-  std::reverse(strip.begin(), strip.end());
+  int length = 0;
+  for (int f = goal; f >= 0; f = s.find(f)->parent) ++length;
+  strip.resize(length);  // one allocation, filled from the goal back
+  for (int f = goal; f >= 0; f = s.find(f)->parent) strip[--length] = f;
   return true;
 }
 

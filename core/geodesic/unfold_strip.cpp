@@ -116,8 +116,9 @@ FunnelResult funnel_strip(const MeshGeometry& geom, const std::vector<int>& stri
 SurfacePath funnel_path(const MeshGeometry& geom, const std::vector<int>& strip,
                         const FunnelResult& fn, const SurfacePoint& a, const SurfacePoint& b) {
   SurfacePath path;
-  path.points.push_back(point_in_face(geom, strip.front(), a));
   const int n = static_cast<int>(fn.portals.size());
+  path.points.reserve(n + 2);  // the start, at most one point per portal, the end
+  path.points.push_back(point_in_face(geom, strip.front(), a));
   // Segment endpoints: start, apexes, end; with the vertex each is (-1: not a vertex).
   const int va = vertex_of(geom, a), vb = vertex_of(geom, b);
   size_t seg = 0;  // current segment runs from node seg to node seg + 1
