@@ -123,10 +123,12 @@ bool stitch_faces(Mesh& mesh, const std::vector<std::array<int, 3>>& faces, cons
     int from, to, halfedge;
   };
   std::vector<Existing> existing;
+  std::vector<char> has_faces(nl, 0);
   for (int v = 0; v < nl; ++v) {
     const HalfedgeHandle h0 = mesh.halfedge_handle(vh(v));
     if (!h0.is_valid()) continue;
     if (p.closed[v]) return false;
+    has_faces[v] = 1;
     HalfedgeHandle h = h0;
     do {
       const int w = p.local_of.find(mesh.to_vertex_handle(h).idx());
@@ -147,7 +149,8 @@ bool stitch_faces(Mesh& mesh, const std::vector<std::array<int, 3>>& faces, cons
   IndexMap rim;  // filled boundary halfedges -> the side filling them
   for (int h = 0; h < nh; ++h) {
     if (p.twin[h] >= 0) {
-      if (h < p.twin[h] && (mesh_halfedge(from(h), to(h)) >= 0 || mesh_halfedge(to(h), from(h)) >= 0))
+      if (h < p.twin[h] && has_faces[from(h)] && has_faces[to(h)] &&
+          (mesh_halfedge(from(h), to(h)) >= 0 || mesh_halfedge(to(h), from(h)) >= 0))
         return false;
       continue;
     }
