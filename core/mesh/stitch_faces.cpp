@@ -1,5 +1,6 @@
 #include "core/mesh/stitch_faces.h"
 
+#include <cstddef>
 #include <cstdint>
 
 namespace geotext {
@@ -8,20 +9,47 @@ using OpenMesh::FaceHandle;
 using OpenMesh::HalfedgeHandle;
 using OpenMesh::VertexHandle;
 
-SideTable::SideTable(std::size_t entries) {
-  std::size_t capacity = 16;
-  for (shift_ = 60; capacity < 2 * entries; capacity *= 2) --shift_;
-  slots_.assign(capacity, Slot{});
-}
-
-std::size_t SideTable::slot_of(uint64_t key) const {
-  const std::size_t mask = slots_.size() - 1;
-  std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
-  while (slots_[i].key != kEmpty && slots_[i].key != key) i = (i + 1) & mask;
-  return i;
-}
-
 namespace {
+
+// Directed edges between the new faces' vertices (their local numbers) -> the new side and
+// the mesh's halfedge that run it (-1: none), in one open-addressing array: each side is
+// looked up several times, and a row scan per vertex (EdgeTable) mispredicts its way
+// through every vertex's sides.
+class SideTable {
+ public:
+  struct Slot {
+    uint64_t key = kEmpty;
+    int side = -1, mesh = -1;
+  };
+  explicit SideTable(std::size_t entries) {
+    std::size_t capacity = 16;
+    for (shift_ = 60; capacity < 2 * entries; capacity *= 2) --shift_;
+    slots_.assign(capacity, Slot{});
+  }
+  Slot& operator()(int a, int b) {  // inserted when absent
+    Slot& s = slots_[slot_of(key_of(a, b))];
+    s.key = key_of(a, b);
+    return s;
+  }
+  const Slot* find(int a, int b) const {
+    const Slot& s = slots_[slot_of(key_of(a, b))];
+    return s.key == kEmpty ? nullptr : &s;
+  }
+
+ private:
+  static constexpr uint64_t kEmpty = ~uint64_t{0};
+  static uint64_t key_of(int a, int b) {
+    return (uint64_t{static_cast<uint32_t>(a)} << 32) | static_cast<uint32_t>(b);
+  }
+  std::size_t slot_of(uint64_t key) const {
+    const std::size_t mask = slots_.size() - 1;
+    std::size_t i = static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
+    while (slots_[i].key != kEmpty && slots_[i].key != key) i = (i + 1) & mask;
+    return i;
+  }
+  std::vector<Slot> slots_;
+  int shift_ = 60;
+};
 
 // Side h = 3 f + s of the new faces runs from corner s of face f to corner s + 1.
 int next_side(int h) { return h - h % 3 + (h % 3 + 1) % 3; }

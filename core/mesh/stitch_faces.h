@@ -6,45 +6,12 @@
 #pragma once
 
 #include <array>
-#include <cstddef>
-#include <cstdint>
 #include <vector>
 
 #include "core/base/index_map.h"
 #include "core/mesh/mesh.h"
 
 namespace geotext {
-
-// Directed edges between the new faces' vertices (their local numbers) -> the new side and
-// the mesh's halfedge that run it (-1: none), in one open-addressing array: each side is
-// looked up several times, and a row scan per vertex (EdgeTable) mispredicts its way
-// through every vertex's sides.
-class SideTable {
- public:
-  struct Slot {
-    uint64_t key = kEmpty;
-    int side = -1, mesh = -1;
-  };
-  explicit SideTable(std::size_t entries);
-  Slot& operator()(int a, int b) {  // inserted when absent
-    Slot& s = slots_[slot_of(key_of(a, b))];
-    s.key = key_of(a, b);
-    return s;
-  }
-  const Slot* find(int a, int b) const {
-    const Slot& s = slots_[slot_of(key_of(a, b))];
-    return s.key == kEmpty ? nullptr : &s;
-  }
-
- private:
-  static constexpr uint64_t kEmpty = ~uint64_t{0};
-  static uint64_t key_of(int a, int b) {
-    return (uint64_t{static_cast<uint32_t>(a)} << 32) | static_cast<uint32_t>(b);
-  }
-  std::size_t slot_of(uint64_t key) const;
-  std::vector<Slot> slots_;
-  int shift_ = 60;
-};
 
 // What the new faces say about themselves, found without the mesh (so it can be worked out
 // while the mesh is being readied for them): their vertices numbered locally in order of
@@ -65,9 +32,9 @@ StitchPlan plan_stitch(const std::vector<std::array<int, 3>>& faces);
 // the same face and edge numbering, each new edge's first halfedge the way its first face
 // runs it, each face's halfedge the one into its first corner. Only done when every side of
 // a new face either meets the opposite side of another new face or runs an existing boundary
-// halfedge, every boundary loop such a halfedge is on is filled whole, and each vertex's new
-// faces form one fan that closes its one gap (or, at a vertex without faces, closes on
-// itself). Otherwise returns false and leaves `mesh` as it was: the caller adds the faces one
+// halfedge, every boundary loop such a halfedge is on is filled whole, no mesh edge gets a
+// third face, and around each vertex the new faces close its gaps in one turn with the kept
+// ones (or, at a vertex without faces, close on themselves once). Otherwise returns false and leaves `mesh` as it was: the caller adds the faces one
 // by one, where add_face re-links or refuses what this does not decide.
 bool stitch_faces(Mesh& mesh, const std::vector<std::array<int, 3>>& faces);
 // The same with the faces' plan made beforehand (plan_stitch(faces)).
