@@ -177,8 +177,9 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
     GEOTEXT_ASSERT(false, what);
   };
   for (const Vec3& p : patch.vertices) out.add_vertex(to_om(p));  // patch index == mesh index
-  // Mostly the patch fills the replaced faces' hole exactly, in one pass; otherwise (a rim on
-  // the mesh's own boundary, a vertex with two gaps) add_face re-links or refuses face by face.
+  // Mostly the patch fills the replaced faces' hole exactly, in one pass; otherwise (a hole
+  // opening into the mesh's own border, a second fan at a vertex) add_face re-links or
+  // refuses face by face.
   if (!stitch_faces(out, patch.faces, plan))
     for (const auto& t : patch.faces) {
       auto f = out.add_face(VertexHandle(t[0]), VertexHandle(t[1]), VertexHandle(t[2]));
