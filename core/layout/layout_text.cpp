@@ -302,6 +302,7 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
   };
 
   double carry = 0.0;
+  std::vector<std::string> outline_warnings;  // after every placement warning, as they were
   out.glyphs.resize(n);
   for (int k = 0; k < n; ++k) {
     GlyphState& g = gs[k];
@@ -447,23 +448,24 @@ MappedText layout_text(const MeshGeometry& geom, const PlacementCurve& curve, co
       out.warnings.push_back(name + " could not be mapped: a straightest geodesic stopped inside the mesh "
                              "(a degenerate face it cannot cross); its outline is misplaced");
     tm.control_points += static_cast<int>(g.map.points.size());
-  }
 
-  const auto t_curves = Clock::now();
-  for (int k = 0; k < n; ++k) {
-    if (gs[k].outlines_s == gs[k].s) {
-      out.glyphs[k].contours = std::move(gs[k].outlines.contours);
-      out.glyphs[k].outline_failed = gs[k].outlines.outline_failed;
+    // The outlines at the final place: those of the last fold test when it was made there.
+    t0 = Clock::now();
+    if (g.outlines_s == g.s) {
+      mg.contours = std::move(g.outlines.contours);
+      mg.outline_failed = g.outlines.outline_failed;
     } else {
-      build_outlines(geom, gs[k], opt, k, out.glyphs[k]);
+      build_outlines(geom, g, opt, k, mg);
     }
-    if (out.glyphs[k].outline_failed)
-      out.warnings.push_back("glyph '" + out.glyphs[k].text + "' (index " + std::to_string(k) +
-                             "): some outline paths could not be found on the surface");
-    for (const auto& c : out.glyphs[k].contours) tm.outline_points += static_cast<int>(c.path.points.size());
-    tm.contours += static_cast<int>(out.glyphs[k].contours.size());
+    if (mg.outline_failed)
+      outline_warnings.push_back("glyph '" + mg.text + "' (index " + std::to_string(k) +
+                                 "): some outline paths could not be found on the surface");
+    for (const auto& c : mg.contours) tm.outline_points += static_cast<int>(c.path.points.size());
+    tm.contours += static_cast<int>(mg.contours.size());
+    tm.curves_ms += ms_since(t0);
+    if (opt.on_glyph_placed) opt.on_glyph_placed(out, k);
   }
-  tm.curves_ms = ms_since(t_curves);
+  out.warnings.insert(out.warnings.end(), outline_warnings.begin(), outline_warnings.end());
   tm.glyphs = n;
   tm.traces += box_test.traces;
   tm.total_ms = ms_since(t_total);

@@ -9,6 +9,7 @@
 // glyph origin, glyph_box.h), so a glyph wrapped round a thin part of the mesh is neither.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include "core/curve/placement_curve.h"
@@ -39,6 +40,11 @@ struct LayoutOptions {
   bool avoid_self_intersection = true;
   bool avoid_collisions = true;         // paper §4.2
   PathOptions path;                  // for every shortest path / glerp of the outlines
+  // Called once per glyph, in order, as soon as its place and outlines are final (the layout
+  // only ever moves the glyph it is placing): `text` holds that glyph and every one before it
+  // as they will be returned; the glyphs after it are not placed yet. core/patch's
+  // GroupsAhead builds glyph groups from it while the layout goes on.
+  std::function<void(const MappedText& text, int glyph)> on_glyph_placed;
 };
 
 // Per-stage wall-clock milliseconds and counts of one layout_text call.

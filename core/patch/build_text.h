@@ -22,6 +22,7 @@
 namespace geotext {
 
 class SurfaceQuery;
+class GroupsAhead;
 
 enum class OffsetNormals {
   Vertex,        // per-vertex normals of the base surface: folds where |d| exceeds the
@@ -124,9 +125,12 @@ void count_patch(const Mesh& mesh, const TextPatch& patch, bool text_only, Build
 // solid (a text-only patch) offset along the same directions as the returned patch: the
 // raised volume of an embossing, the removed volume of an engraving (a 3MF's text part).
 // Imprints and text-only builds leave it untouched.
+// `ahead`, when given, holds glyph groups of `text` built while it was laid out
+// (core/patch/build_groups_ahead.h), made with the same `opt` and `text_part` request: those
+// of the final grouping are taken instead of built again.
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedText& text,
                      const BuildOptions& opt = {}, BuildReport* report = nullptr,
-                     TextPatch* text_part = nullptr);
+                     TextPatch* text_part = nullptr, GroupsAhead* ahead = nullptr);
 
 // The same from contours directly (glyph names in warnings then come from `text`, if given).
 // Groups of glyphs whose outlines share no face (core/patch/glyph_groups.h) are built on
@@ -138,7 +142,8 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedTex
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                      const std::vector<const MappedContour*>& contours,
                      const BuildOptions& opt = {}, BuildReport* report = nullptr,
-                     const MappedText* text = nullptr, TextPatch* text_part = nullptr);
+                     const MappedText* text = nullptr, TextPatch* text_part = nullptr,
+                     GroupsAhead* ahead = nullptr);
 
 // Every contour in one cut, labelled, offset and checked together, on the calling thread.
 TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,

@@ -13,18 +13,13 @@
 
 #include "core/base/errors.h"
 #include "core/base/index_map.h"
+#include "core/patch/build_groups_ahead.h"
 #include "core/patch/check_patch.h"
 #include "core/patch/glyph_groups.h"
 #include "core/patch/merge_patches.h"
 
 namespace geotext {
 namespace {
-
-struct GroupBuild {
-  TextPatch patch, text_part;
-  BuildReport report;
-  std::exception_ptr error;
-};
 
 bool is_cancelled(const std::exception_ptr& error) {
   try {
@@ -117,14 +112,17 @@ BuildReport merge_reports(const Mesh& mesh, const std::vector<GroupBuild>& build
 }  // namespace
 
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom, const MappedText& text,
-                     const BuildOptions& opt, BuildReport* report, TextPatch* text_part) {
-  return build_text(mesh, geom, text.all_contours(), opt, report, &text, text_part);
+                     const BuildOptions& opt, BuildReport* report, TextPatch* text_part,
+                     GroupsAhead* ahead) {
+  return build_text(mesh, geom, text.all_contours(), opt, report, &text, text_part, ahead);
 }
 
 TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
                      const std::vector<const MappedContour*>& contours, const BuildOptions& opt,
-                     BuildReport* report, const MappedText* text, TextPatch* text_part) {
+                     BuildReport* report, const MappedText* text, TextPatch* text_part,
+                     GroupsAhead* ahead) {
   auto together = [&] {
+    if (ahead) ahead->drop();  // no group is taken: the whole text gets the cores
     BuildOptions whole = opt;
     whole.cut_checks = true;  // one piece: its checks can have every core
     return build_text_together(mesh, geom, contours, whole, report, text, text_part);
@@ -132,11 +130,21 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   const std::vector<std::vector<int>> groups = group_glyph_contours(geom, contours);
   if (groups.size() < 2) return together();
 
-  BuildOptions group_opt = opt;
-  group_opt.find_max_valid_offset = false;  // an invalid group sends the text to `together`
-  group_opt.cut_checks = false;             // the groups themselves take the cores
+  const BuildOptions group_opt = group_build_options(opt);
   std::vector<GroupBuild> builds(groups.size());
-  tbb::parallel_for(size_t{0}, groups.size(), [&](size_t i) {
+  // The groups built while the text was laid out are taken; the others are built here.
+  std::vector<GroupBuild*> built_ahead(groups.size(), nullptr);
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < groups.size(); ++i) {
+    std::vector<int> glyphs;
+    for (int c : groups[i])
+      if (glyphs.empty() || glyphs.back() != contours[c]->glyph) glyphs.push_back(contours[c]->glyph);
+    if (ahead && std::is_sorted(glyphs.begin(), glyphs.end()) && glyphs.front() >= 0)
+      built_ahead[i] = ahead->claim(glyphs);
+    if (!built_ahead[i]) todo.push_back(i);
+  }
+  tbb::parallel_for(size_t{0}, todo.size(), [&](size_t t) {
+    const size_t i = todo[t];
     GroupBuild& b = builds[i];
     try {
       std::vector<const MappedContour*> own;
@@ -147,6 +155,11 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
       b.error = std::current_exception();
     }
   });
+  if (ahead) {
+    ahead->finish();
+    for (size_t i = 0; i < groups.size(); ++i)
+      if (built_ahead[i]) builds[i] = std::move(*built_ahead[i]);
+  }
   for (const GroupBuild& b : builds)
     if (b.error && is_cancelled(b.error)) std::rethrow_exception(b.error);
   for (const GroupBuild& b : builds) {

@@ -22,18 +22,7 @@ std::vector<std::vector<int>> group_glyph_contours(const MeshGeometry& geom,
       auto [it, first] = contour_of_face.emplace(face, c);
       if (!first) sets.unite(c, it->second);
     };
-    for (const SurfacePoint& p : contours[c]->path.points) {
-      if (p.face < 0) continue;
-      touch(p.face);
-      if (p.kind == SurfacePointKind::Edge && p.element >= 0) {
-        const int across = geom.neighbor[p.face][p.element];
-        if (across >= 0) touch(across);
-      } else if (p.kind == SurfacePointKind::Vertex && p.element >= 0) {
-        around.clear();
-        vertex_faces(geom, geom.corners[p.face][p.element], around);
-        for (int f : around) touch(f);
-      }
-    }
+    for_each_touched_face(geom, *contours[c], around, touch);
   }
   std::vector<std::vector<int>> groups;
   std::unordered_map<int, size_t> group_of_root;

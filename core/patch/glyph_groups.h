@@ -19,4 +19,23 @@ namespace geotext {
 std::vector<std::vector<int>> group_glyph_contours(const MeshGeometry& geom,
                                                    const std::vector<const MappedContour*>& contours);
 
+// Calls touch(face) for every face `contour` meets as group_glyph_contours counts it (faces
+// may repeat); `around` is scratch.
+template <class Touch>
+void for_each_touched_face(const MeshGeometry& geom, const MappedContour& contour,
+                           std::vector<int>& around, Touch&& touch) {
+  for (const SurfacePoint& p : contour.path.points) {
+    if (p.face < 0) continue;
+    touch(p.face);
+    if (p.kind == SurfacePointKind::Edge && p.element >= 0) {
+      const int across = geom.neighbor[p.face][p.element];
+      if (across >= 0) touch(across);
+    } else if (p.kind == SurfacePointKind::Vertex && p.element >= 0) {
+      around.clear();
+      vertex_faces(geom, geom.corners[p.face][p.element], around);
+      for (int f : around) touch(f);
+    }
+  }
+}
+
 }  // namespace geotext

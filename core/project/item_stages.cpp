@@ -74,8 +74,11 @@ GlyphRun shape_item(FontCache& fonts, const ProjectItem& item, const ShapeOption
 }
 
 MappedText layout_item(const PipelineMesh& mesh, const ProjectItem& item,
-                       const PlacementCurve& curve, const GlyphRun& run, LayoutTimings* timings) {
-  return layout_text(mesh.geometry, curve, run, layout_options(item), timings);
+                       const PlacementCurve& curve, const GlyphRun& run, LayoutTimings* timings,
+                       std::function<void(const MappedText&, int)> on_glyph_placed) {
+  LayoutOptions options = layout_options(item);
+  options.on_glyph_placed = std::move(on_glyph_placed);
+  return layout_text(mesh.geometry, curve, run, options, timings);
 }
 
 LayoutOptions layout_options(const ProjectItem& item) {
@@ -154,7 +157,8 @@ std::shared_ptr<const ItemFront> update_item_front(const PipelineMesh& mesh,
   t0 = Clock::now();
   attempt([&] {
     front->text = std::make_shared<const MappedText>(
-        layout_item(mesh, item, front->curve->curve, *front->run, &front->layout_timings));
+        layout_item(mesh, item, front->curve->curve, *front->run, &front->layout_timings,
+                    options.on_glyph_placed));
   });
   front->layout_ms = ms_since(t0);
   return front;

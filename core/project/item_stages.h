@@ -57,10 +57,12 @@ ItemCurve make_item_curve(const PipelineMesh& mesh, const ProjectItem& item,
 // its logo read as one glyph (core/logo) when `svg` is set; IoError / InputError for a bad logo.
 GlyphRun shape_item(FontCache& fonts, const ProjectItem& item, const ShapeOptions& options = {});
 
-// Stage 3: `run` laid out on `curve` with the item's layout options.
+// Stage 3: `run` laid out on `curve` with the item's layout options (`on_glyph_placed`: as
+// LayoutOptions').
 MappedText layout_item(const PipelineMesh& mesh, const ProjectItem& item,
                        const PlacementCurve& curve, const GlyphRun& run,
-                       LayoutTimings* timings = nullptr);
+                       LayoutTimings* timings = nullptr,
+                       std::function<void(const MappedText&, int)> on_glyph_placed = {});
 
 // The layout options of a project item.
 LayoutOptions layout_options(const ProjectItem& item);
@@ -91,6 +93,9 @@ struct FrontOptions {
   // Called before each stage that runs (Snap and Curve together, then Layout for shaping
   // and layout); may throw (a cancellation checkpoint), which propagates.
   std::function<void(PipelineStage)> before_stage;
+  // Handed to the layout (LayoutOptions::on_glyph_placed): run_pipeline builds glyph groups
+  // from it while later glyphs are placed.
+  std::function<void(const MappedText&, int)> on_glyph_placed;
 };
 
 // How often each stage ran (tests and the editor's status line observe these).

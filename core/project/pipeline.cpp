@@ -7,12 +7,14 @@
 #include <optional>
 #include <set>
 
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
 #include "core/base/timing.h"
 #include "core/patch/apply_patch.h"
+#include "core/patch/build_groups_ahead.h"
 #include "core/patch/build_text.h"
 #include "core/patch/check_patch.h"
 #include "core/font/shape_text.h"
@@ -222,16 +224,30 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   check_item(item, index, pm.geometry.bbox.diagonal());
   PipelineItemResult out;
   StageTimes times;
+  BuildOptions build_opt;
+  build_opt.offset = item.offset;
+  build_opt.text_only = item.text_only;
+  build_opt.normals = item.normal_mode;
+  build_opt.find_max_valid_offset = options.find_max_valid_offset;
+  build_opt.query = &pm.query;
+  build_opt.cancel = options.cancel;
+  // Glyph groups the layout has moved past are built while it places the rest
+  // (docs/ARCHITECTURE.md, "Glyphs on both cores").
+  std::optional<GroupsAhead> ahead;
 
   if (!front || !front->complete()) {
     FrontOptions fo;
+    ahead.emplace(pm.mesh, pm.geometry, build_opt, options.text_parts);
+    fo.on_glyph_placed = [&ahead](const MappedText& text, int glyph) { ahead->placed(text, glyph); };
     fo.snap.max_distance_fraction = options.max_snap_fraction;
     fo.snap.point_name = [&](size_t p) {
       return options.point_name ? options.point_name(index, p)
                                 : item_name(index) + ".curve[" + std::to_string(p) + "]";
     };
     fo.before_stage = [&](PipelineStage s) { checkpoint(options, s, index); };
-    front = update_item_front(pm, item, fonts, fo);
+    // Isolated, so that the layout's parallel loops never take a group's build (it is spawned
+    // in a region of its own) while they wait for their own tasks.
+    tbb::this_task_arena::isolate([&] { front = update_item_front(pm, item, fonts, fo); });
     if (front->failure) std::rethrow_exception(front->failure);
     GEOTEXT_ASSERT(front->complete(), "an item's front half without an error ran every stage");
   } else if (!front->text->missing.empty()) {
@@ -262,15 +278,8 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
 
   checkpoint(options, PipelineStage::Build, index);
   auto t0 = Clock::now();
-  BuildOptions build_opt;
-  build_opt.offset = item.offset;
-  build_opt.text_only = item.text_only;
-  build_opt.normals = item.normal_mode;
-  build_opt.find_max_valid_offset = options.find_max_valid_offset;
-  build_opt.query = &pm.query;
-  build_opt.cancel = options.cancel;
   out.patch = build_text(pm.mesh, pm.geometry, out.text, build_opt, &out.build,
-                         options.text_parts ? &out.text_part : nullptr);
+                         options.text_parts ? &out.text_part : nullptr, ahead ? &*ahead : nullptr);
   times.text_generation_ms = ms_since(t0);
   check_region(pm, out.patch, index);
   check_winding(out.build, out.text, item, index);
