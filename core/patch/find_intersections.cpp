@@ -250,11 +250,17 @@ auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& o
 // across the mesh per box): when the comparisons would pass kMaxSweepPerBox per box, or a
 // coordinate is not finite, nothing is reported and false returned, for the tree instead
 // (which also takes every set of kSplitAt boxes or more).
-// Every pair whose closed boxes meet is reported once, as the tree reports it.
+// Every pair whose closed boxes meet is reported once, as the tree reports it, but for the
+// pairs pair_intersects settles first without looking at a point (two triangles sharing a
+// corner, one of them with every corner's fan separated): with `soup`'s fans known, those
+// are passed over here, from arrays in the sweep's own order, and never reported. They are
+// nine in ten of a patch's candidates (each face's box meets those of its neighbours around
+// all three corners), and the call, the two triangles' lookups and their flags cost more
+// than the comparisons.
 constexpr size_t kMaxSweepPerBox = 256;
 
 template <class Report>
-bool sweep_pairs(std::vector<const Box*>& boxes, Report report) {
+bool sweep_pairs(std::vector<const Box*>& boxes, Report report, const Soup* soup = nullptr) {
   const size_t n = boxes.size();
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (const Box* b : boxes)
@@ -281,12 +287,35 @@ bool sweep_pairs(std::vector<const Box*>& boxes, Report report) {
   }
   if (comparisons > kMaxSweepPerBox * n) return false;
   std::vector<uint32_t> hit(n);
+  const bool settle_neighbours = soup && !soup->corners_separated.empty();
+  std::vector<std::array<int, 3>> corners(settle_neighbours ? n : 0);
+  std::vector<uint8_t> separated(settle_neighbours ? n : 0);
+  if (settle_neighbours)
+    for (size_t i = 0; i < n; ++i) {
+      corners[i] = (*soup->triangles)[boxes[i]->info()];
+      separated[i] = soup->corners_separated[boxes[i]->info()];
+    }
   for (size_t i = 0; i < n; ++i) {
     const double a0 = u0[i], a1 = u1[i], b0 = w0[i], b1 = w1[i];
     size_t k = 0;
     for (uint32_t j = static_cast<uint32_t>(i + 1); j < end[i]; ++j) {
       hit[k] = j;  // kept when it meets box i
       k += (u0[j] <= a1) & (a0 <= u1[j]) & (w0[j] <= b1) & (b0 <= w1[j]);
+    }
+    if (settle_neighbours) {
+      const std::array<int, 3> t = corners[i];
+      const bool here = separated[i];
+      size_t kept = 0;
+      for (size_t m = 0; m < k; ++m) {
+        const uint32_t j = hit[m];
+        const std::array<int, 3>& o = corners[j];
+        const bool neighbours = (t[0] == o[0]) | (t[0] == o[1]) | (t[0] == o[2]) | (t[1] == o[0]) |
+                                (t[1] == o[1]) | (t[1] == o[2]) | (t[2] == o[0]) | (t[2] == o[1]) |
+                                (t[2] == o[2]);
+        hit[kept] = j;
+        kept += !((here | separated[j]) & neighbours);
+      }
+      k = kept;
     }
     for (size_t m = 0; m < k; ++m) report(boxes[i], boxes[hit[m]]);
   }
@@ -314,7 +343,7 @@ void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::ato
   if (depth == 0 || boxes.size() < split_at) {
     size_t candidates = 0;
     const auto collect = collect_into(soup, cancel, out, candidates, tested);
-    if (boxes.size() >= kSplitAt || !sweep_pairs(boxes, collect))
+    if (boxes.size() >= kSplitAt || !sweep_pairs(boxes, collect, &soup))
       CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), collect, cutoff_for(boxes.size()));
     return;
   }
