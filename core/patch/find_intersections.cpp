@@ -254,9 +254,9 @@ auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& o
 // pairs pair_intersects settles first without looking at a point (two triangles sharing a
 // corner, one of them with every corner's fan separated): with `soup`'s fans known, those
 // are passed over here, from arrays in the sweep's own order, and never reported. They are
-// nine in ten of a patch's candidates (each face's box meets those of its neighbours around
-// all three corners), and the call, the two triangles' lookups and their flags cost more
-// than the comparisons.
+// about two in three of a patch's candidates (each face's box meets those of its neighbours
+// around all three corners), and the call, the two triangles' lookups and their flags cost
+// more than the comparisons.
 constexpr size_t kMaxSweepPerBox = 256;
 
 template <class Report>
