@@ -31,6 +31,19 @@ BuildOptions group_build_options(const BuildOptions& text_options) {
   return o;
 }
 
+GroupBuild build_group(const Mesh& mesh, const MeshGeometry& geom,
+                       const std::vector<const MappedContour*>& contours, const BuildOptions& group_options,
+                       const MappedText* text, bool text_part) {
+  GroupBuild b;
+  try {
+    b.patch = build_text_together(mesh, geom, contours, group_options, &b.report, text,
+                                  text_part ? &b.text_part : nullptr);
+  } catch (...) {
+    b.error = std::current_exception();
+  }
+  return b;
+}
+
 GroupsAhead::GroupsAhead(const Mesh& mesh, const MeshGeometry& geom, const BuildOptions& options,
                          bool text_part)
     : mesh_(mesh), geom_(geom), options_(group_build_options(options)), text_part_(text_part) {}
@@ -98,12 +111,7 @@ void GroupsAhead::start(int root, const MappedText& text) {
     if (!build->state.compare_exchange_strong(queued, kRunning)) return;  // withdrawn
     BuildOptions o = options_;
     o.cancel = &build->stop;
-    try {
-      build->result.patch = build_text_together(mesh_, geom_, build->contours, o, &build->result.report,
-                                                &build->text, text_part_ ? &build->result.text_part : nullptr);
-    } catch (...) {
-      build->result.error = std::current_exception();
-    }
+    build->result = build_group(mesh_, geom_, build->contours, o, &build->text, text_part_);
   };
   // Spawned in an isolation region of its own: a thread waiting inside another region (the
   // layout's parallel loops, which run_pipeline isolates) never takes it, so a build cannot

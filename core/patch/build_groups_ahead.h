@@ -32,6 +32,13 @@ struct GroupBuild {
 // the groups themselves take the cores.
 BuildOptions group_build_options(const BuildOptions& text_options);
 
+// One glyph group built as build_text builds it (with group_build_options), its exception
+// kept in the result: the one call behind a group built in build_text and one built ahead,
+// so that a build taken stands for the group's own.
+GroupBuild build_group(const Mesh& mesh, const MeshGeometry& geom,
+                       const std::vector<const MappedContour*>& contours, const BuildOptions& group_options,
+                       const MappedText* text, bool text_part);
+
 class GroupsAhead {
  public:
   // `options` and `text_part` as build_text will be given them: it must be, since a build
@@ -68,8 +75,8 @@ class GroupsAhead {
   const MeshGeometry& geom_;
   BuildOptions options_;
   bool text_part_;
-  bool off_ = false;
-  int taken_ = 0;  // a glyph's contours named another glyph: no more builds start
+  bool off_ = false;  // a glyph's contours named another glyph: no more builds start
+  int taken_ = 0;
   UnionFind glyph_sets_{0};
   std::vector<uint8_t> placed_with_contours_;  // per glyph
   std::vector<int> started_at_root_;           // per glyph: its set's build, -1 none

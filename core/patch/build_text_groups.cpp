@@ -145,15 +145,9 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   }
   tbb::parallel_for(size_t{0}, todo.size(), [&](size_t t) {
     const size_t i = todo[t];
-    GroupBuild& b = builds[i];
-    try {
-      std::vector<const MappedContour*> own;
-      for (int c : groups[i]) own.push_back(contours[c]);
-      b.patch = build_text_together(mesh, geom, own, group_opt, &b.report, text,
-                                    text_part ? &b.text_part : nullptr);
-    } catch (...) {
-      b.error = std::current_exception();
-    }
+    std::vector<const MappedContour*> own;
+    for (int c : groups[i]) own.push_back(contours[c]);
+    builds[i] = build_group(mesh, geom, own, group_opt, text, text_part != nullptr);
   });
   if (ahead) {
     ahead->finish();
