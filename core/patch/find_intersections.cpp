@@ -9,6 +9,7 @@
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
@@ -18,6 +19,10 @@
 #include <limits>
 #include <map>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/base/errors.h"
 #include "core/patch/separated_fans.h"
@@ -231,13 +236,20 @@ using PairList = std::vector<std::pair<int, int>>;
 // Appends the intersecting pairs (a, b), a <= b, among the candidates CGAL reports to `out`,
 // those `tested(a, b)` lets through; every 4096 candidates it looks at *cancel.
 auto every_pair = [](int, int) { return true; };
+// The same as a function of the candidate and where it goes, for searches that run in pieces.
 template <class Tested = decltype(every_pair)>
-auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& out,
-                  size_t& candidates, Tested tested = every_pair) {
-  return [&soup, cancel, &out, &candidates, tested](const Box* x, const Box* y) {
+auto collector(const Soup& soup, const std::atomic<bool>* cancel, Tested tested = every_pair) {
+  return [&soup, cancel, tested](const Box* x, const Box* y, PairList& out, size_t& candidates) {
     if ((++candidates & 0xfff) == 0) throw_if_cancelled(cancel);
     const int a = std::min(x->info(), y->info()), b = std::max(x->info(), y->info());
     if (tested(a, b) && pair_intersects(soup, a, b)) out.push_back({a, b});
+  };
+}
+template <class Tested = decltype(every_pair)>
+auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& out,
+                  size_t& candidates, Tested tested = every_pair) {
+  return [collect = collector(soup, cancel, tested), &out, &candidates](const Box* x, const Box* y) {
+    collect(x, y, out, candidates);
   };
 }
 
@@ -250,8 +262,9 @@ auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& o
 // across the mesh per box): when the comparisons would pass kMaxSweepPerBox per box, or a
 // coordinate is not finite, nothing is reported and false returned, for the tree instead
 // (which also takes every set of kSplitAt boxes or more).
-// Every pair whose closed boxes meet is reported once, as the tree reports it, but for the
-// pairs pair_intersects settles first without looking at a point (two triangles sharing a
+// Every pair whose closed boxes meet is reported once, as the tree reports it (with some a
+// float's rounding apart, see Across), but for the pairs pair_intersects settles first
+// without looking at a point (two triangles sharing a
 // corner, one of them with every corner's fan separated): with `soup`'s fans known, those
 // are passed over here, from arrays in the sweep's own order, and never reported. They are
 // about two in three of a patch's candidates (each face's box meets those of its neighbours
@@ -259,8 +272,29 @@ auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& o
 // more than the comparisons.
 constexpr size_t kMaxSweepPerBox = 256;
 
-template <class Report>
-bool sweep_pairs(std::vector<const Box*>& boxes, Report report, const Soup* soup = nullptr) {
+// A box's extents across the sweep's axis, in floats stored as (low u, -high u, low w,
+// -high w): a box meets box i's when each of its four is at most i's (high u, -low u, high w,
+// -low w), one four-wide comparison. Rounding to float keeps the order of any two values, so
+// boxes whose doubles meet still meet; boxes a rounding apart may meet too, which the exact
+// pair test then finds apart: the pairs found are the same.
+struct alignas(16) Across {
+  float v[4];
+};
+Across across_extents(double u0, double u1, double w0, double w1) {
+  return {{static_cast<float>(u0), -static_cast<float>(u1), static_cast<float>(w0), -static_cast<float>(w1)}};
+}
+// What the others' Across must not exceed to meet box a.
+Across reach_of(const Across& a) { return {{-a.v[1], -a.v[0], -a.v[3], -a.v[2]}}; }
+int within(const Across& b, const Across& reach) {
+#if defined(__SSE2__)
+  return _mm_movemask_ps(_mm_cmple_ps(_mm_load_ps(b.v), _mm_load_ps(reach.v))) == 0xF;
+#else
+  return (b.v[0] <= reach.v[0]) & (b.v[1] <= reach.v[1]) & (b.v[2] <= reach.v[2]) & (b.v[3] <= reach.v[3]);
+#endif
+}
+
+template <class Collect>
+bool sweep_pairs(std::vector<const Box*>& boxes, PairList& out, Collect collect, const Soup* soup = nullptr) {
   const size_t n = boxes.size();
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
   for (const Box* b : boxes)
@@ -273,11 +307,12 @@ bool sweep_pairs(std::vector<const Box*>& boxes, Report report, const Soup* soup
   const int u = (axis + 1) % 3, w = (axis + 2) % 3;
   std::sort(boxes.begin(), boxes.end(),
             [axis](const Box* a, const Box* b) { return a->min_coord(axis) < b->min_coord(axis); });
-  std::vector<double> low(n), high(n), u0(n), u1(n), w0(n), w1(n);
+  std::vector<double> low(n), high(n);
+  std::vector<Across> across(n);
   for (size_t i = 0; i < n; ++i) {
     const Box* b = boxes[i];
     low[i] = b->min_coord(axis), high[i] = b->max_coord(axis);
-    u0[i] = b->min_coord(u), u1[i] = b->max_coord(u), w0[i] = b->min_coord(w), w1[i] = b->max_coord(w);
+    across[i] = across_extents(b->min_coord(u), b->max_coord(u), b->min_coord(w), b->max_coord(w));
   }
   std::vector<uint32_t> end(n);
   size_t comparisons = 0;
@@ -286,7 +321,6 @@ bool sweep_pairs(std::vector<const Box*>& boxes, Report report, const Soup* soup
     comparisons += end[i] - i - 1;
   }
   if (comparisons > kMaxSweepPerBox * n) return false;
-  std::vector<uint32_t> hit(n);
   const bool settle_neighbours = soup && !soup->corners_separated.empty();
   std::vector<std::array<int, 3>> corners(settle_neighbours ? n : 0);
   std::vector<uint8_t> separated(settle_neighbours ? n : 0);
@@ -295,12 +329,21 @@ bool sweep_pairs(std::vector<const Box*>& boxes, Report report, const Soup* soup
       corners[i] = (*soup->triangles)[boxes[i]->info()];
       separated[i] = soup->corners_separated[boxes[i]->info()];
     }
-  for (size_t i = 0; i < n; ++i) {
-    const double a0 = u0[i], a1 = u1[i], b0 = w0[i], b1 = w1[i];
+  // Each box's pairs with the boxes after it are its own: the boxes are taken in pieces on
+  // every core (one piece after another where the other cores are busy), and the pieces'
+  // pairs joined in order, as one loop over the boxes would find them.
+  constexpr size_t kBoxesPerPiece = 128;
+  const size_t pieces = (n + kBoxesPerPiece - 1) / kBoxesPerPiece;
+  std::vector<PairList> found(pieces);
+  tbb::parallel_for(size_t{0}, pieces, [&](size_t piece) {
+  std::vector<uint32_t> hit(n);
+  size_t candidates = 0;
+  for (size_t i = piece * kBoxesPerPiece; i < std::min(n, (piece + 1) * kBoxesPerPiece); ++i) {
+    const Across bound = reach_of(across[i]);
     size_t k = 0;
     for (uint32_t j = static_cast<uint32_t>(i + 1); j < end[i]; ++j) {
       hit[k] = j;  // kept when it meets box i
-      k += (u0[j] <= a1) & (a0 <= u1[j]) & (w0[j] <= b1) & (b0 <= w1[j]);
+      k += within(across[j], bound);
     }
     if (settle_neighbours) {
       const std::array<int, 3> t = corners[i];
@@ -317,8 +360,10 @@ bool sweep_pairs(std::vector<const Box*>& boxes, Report report, const Soup* soup
       }
       k = kept;
     }
-    for (size_t m = 0; m < k; ++m) report(boxes[i], boxes[hit[m]]);
+    for (size_t m = 0; m < k; ++m) collect(boxes[i], boxes[hit[m]], found[piece], candidates);
   }
+  });
+  for (const PairList& f : found) out.insert(out.end(), f.begin(), f.end());
   return true;
 }
 
@@ -326,6 +371,26 @@ bool sweep_pairs(std::vector<const Box*>& boxes, Report report, const Soup* soup
 // its context with at least kSplitPatchAt are cut once when asked (find_intersections' `cut`).
 constexpr size_t kSplitAt = 20000;
 constexpr size_t kSplitPatchAt = 500;
+
+// The pairs of `tested` between a box of `left` and one of `right`: by the sorted sweep over
+// both together, each pair of one side passed over (the boxes that reach over a cut are a
+// thin slab, which the sweep takes along its length), or by CGAL's bipartite segment tree
+// when the sweep declines.
+template <class Tested>
+void find_pairs_across(std::vector<const Box*>& left, std::vector<const Box*>& right,
+                       const Soup& soup, const std::atomic<bool>* cancel, PairList& out, Tested tested) {
+  size_t candidates = 0;
+  std::vector<uint8_t> on_left(soup.triangles->size(), 0);
+  for (const Box* b : left) on_left[b->info()] = 1;
+  std::vector<const Box*> both(left);
+  both.insert(both.end(), right.begin(), right.end());
+  const auto apart = [&on_left, tested](int a, int b) { return on_left[a] != on_left[b] && tested(a, b); };
+  if (both.size() < kSplitAt && sweep_pairs(both, out, collector(soup, cancel, apart), &soup))
+    return;  // the sweep reports nothing when it declines
+  CGAL::box_intersection_d(left.begin(), left.end(), right.begin(), right.end(),
+                           collect_into(soup, cancel, out, candidates, tested),
+                           cutoff_for(left.size() + right.size()));
+}
 
 double centre_x(const Box* b) { return 0.5 * (b->min_coord(0) + b->max_coord(0)); }
 
@@ -342,9 +407,9 @@ void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::ato
                 int depth, PairList& out, Tested tested = every_pair, size_t split_at = kSplitAt) {
   if (depth == 0 || boxes.size() < split_at) {
     size_t candidates = 0;
-    const auto collect = collect_into(soup, cancel, out, candidates, tested);
-    if (boxes.size() >= kSplitAt || !sweep_pairs(boxes, collect, &soup))
-      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), collect, cutoff_for(boxes.size()));
+    if (boxes.size() >= kSplitAt || !sweep_pairs(boxes, out, collector(soup, cancel, tested), &soup))
+      CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), collect_into(soup, cancel, out, candidates, tested),
+                                    cutoff_for(boxes.size()));
     return;
   }
   const auto mid = boxes.begin() + static_cast<std::ptrdiff_t>(boxes.size() / 2);
@@ -364,11 +429,7 @@ void find_pairs(std::vector<const Box*>& boxes, const Soup& soup, const std::ato
                        [&] { find_pairs(right, soup, cancel, depth - 1, right_pairs, tested, split_at); },
                        [&] {
                          if (left_over.empty() || right_over.empty()) return;
-                         size_t candidates = 0;
-                         CGAL::box_intersection_d(left_over.begin(), left_over.end(),
-                                                  right_over.begin(), right_over.end(),
-                                                  collect_into(soup, cancel, across, candidates, tested),
-                                                  cutoff_for(left_over.size() + right_over.size()));
+                         find_pairs_across(left_over, right_over, soup, cancel, across, tested);
                        });
   for (const PairList* part : {&left_pairs, &right_pairs, &across})
     out.insert(out.end(), part->begin(), part->end());
@@ -470,9 +531,10 @@ std::vector<std::pair<int, int>> find_intersections_across(const std::vector<Vec
   for (const Box& b : boxes) box_ptr.push_back(&b);
   size_t candidates = 0;
   const auto of_two_groups = [&group](int a, int b) { return group[a] != group[b]; };
-  const auto collect = collect_into(soup, cancel, out, candidates, of_two_groups);
-  if (box_ptr.size() >= kSplitAt || !sweep_pairs(box_ptr, collect))
-    CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(), collect, cutoff_for(box_ptr.size()));
+  if (box_ptr.size() >= kSplitAt || !sweep_pairs(box_ptr, out, collector(soup, cancel, of_two_groups)))
+    CGAL::box_self_intersection_d(box_ptr.begin(), box_ptr.end(),
+                                  collect_into(soup, cancel, out, candidates, of_two_groups),
+                                  cutoff_for(box_ptr.size()));
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

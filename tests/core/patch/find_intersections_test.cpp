@@ -335,6 +335,20 @@ TEST(FindIntersections, ACutPatchSearchFindsThePairsOfOneSearch) {
   for (auto [a, b] : whole) EXPECT_GE(b, first);  // no pair of two context faces
 }
 
+// The sorted sweep compares the boxes across its axis in floats. Two triangles that cross
+// where their boxes overlap by less than a float's resolution there (a billionth below z = 1,
+// the sweep running along x) are still found, and the same two a billionth apart are not.
+// A: in the plane y = 0, below x / 4 + z = 1; B: flat at height h, reaching x = 0.5 at y = 0,
+// so B crosses A where h < 1 (for x up to 4 (1 - h)) and misses it where h > 1.
+TEST(FindIntersections, BoxesOverlappingBelowFloatResolutionAreCompared) {
+  auto soup = [](double h) {
+    return std::vector<Vec3>{{0, 0, 0}, {4, 0, 0}, {0, 0, 1}, {-1, -1, h}, {-1, 1, h}, {0.5, 0, h}};
+  };
+  const Tris tris{{0, 1, 2}, {3, 4, 5}};
+  EXPECT_EQ(find_intersections(soup(1 - 1e-9), tris), (Pairs{{0, 1}}));
+  EXPECT_TRUE(find_intersections(soup(1 + 1e-9), tris).empty());
+}
+
 
 // Triangles with no shared corner meet exactly when CGAL's triangle test says so, closed
 // boxes that only touch included: every pair of a soup on an integer grid (many boxes and
