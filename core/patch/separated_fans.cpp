@@ -126,14 +126,12 @@ std::vector<uint8_t> separated_fans(const std::vector<Vec3>& positions,
       out[v] = fan_separated(positions, v, w, k);
     }
   };
-  // Each vertex's answer is its own: a whole mesh's (the base check) on every core, a patch's
-  // (a few thousand vertices, beside other glyph groups) on one.
-  constexpr int kGrain = 16384;
-  if (V < 4 * kGrain)
-    walk(0, V);
-  else
-    tbb::parallel_for(tbb::blocked_range<int>(0, V, kGrain),
-                      [&](const tbb::blocked_range<int>& r) { walk(r.begin(), r.end()); });
+  // Each vertex's answer is its own: found on every core, in pieces large enough that a patch
+  // beside other glyph groups pays a few task spawns, and that a core left without a group of
+  // its own can take a share.
+  constexpr int kGrain = 512;
+  tbb::parallel_for(tbb::blocked_range<int>(0, V, kGrain),
+                    [&](const tbb::blocked_range<int>& r) { walk(r.begin(), r.end()); });
   return out;
 }
 
