@@ -110,12 +110,14 @@ BezierResult geodesic_bezier(const MeshGeometry& geom, std::span<const SurfacePo
       first_row.push_back(shortest_path(geom, control[i], control[i + 1], opt.path));
       if (!first_row.back().ok) failure = first_row.back().failure;
     }
-    // The samples are independent of each other: they are found on all cores (in chunks of
-    // four, so an outline segment's few samples stay one task), then taken in order up to the
-    // first that failed, as one loop over t would.
+    // The samples are independent of each other: they are found on all cores, then taken in
+    // order up to the first that failed, as one loop over t would. An outline segment's few
+    // samples stay one task; a placement curve span's many are taken one by one, so that the
+    // core that finishes its span first helps with the other's.
     std::vector<GlerpResult> at(opt.samples + 1);
+    const int grain = opt.samples >= 8 ? 1 : 4;
     if (failure.empty())
-      tbb::parallel_for(tbb::blocked_range<int>(1, opt.samples, 4), [&](const tbb::blocked_range<int>& ks) {
+      tbb::parallel_for(tbb::blocked_range<int>(1, opt.samples, grain), [&](const tbb::blocked_range<int>& ks) {
         for (int k = ks.begin(); k != ks.end(); ++k) {
           const double t = static_cast<double>(k) / opt.samples;
           std::vector<SurfacePoint> pts;
