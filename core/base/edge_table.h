@@ -44,11 +44,10 @@ class EdgeTable {
   // The value of the last entry a -> b, or -1 when there is none.
   // Also -1 for a vertex beyond the table's vertices.
   int find(int a, int b) const {
-    int out = -1;
-    if (a < 0 || a + 1 >= static_cast<int>(start_.size())) return out;
-    for (int i = start_[a]; i < start_[a + 1]; ++i)
-      if (to_[i] == b) out = value_[i];
-    return out;
+    if (a < 0 || a + 1 >= static_cast<int>(start_.size())) return -1;
+    for (int i = start_[a + 1] - 1; i >= start_[a]; --i)  // from the row's end: the last entry first
+      if (to_[i] == b) return value_[i];
+    return -1;
   }
   // How many entries a -> b there are.
   int count(int a, int b) const {
