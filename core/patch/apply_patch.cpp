@@ -155,7 +155,7 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
   // The edges that can lose both faces are among the replaced faces' edges, the vertices
   // that can lose every face among their corners.
   std::vector<int> edge_holes, vertex_holes;
-  auto delete_replaced = [&] {
+  auto delete_replaced_add_vertices = [&] {
     std::sort(replaced.begin(), replaced.end());
     replaced.erase(std::unique(replaced.begin(), replaced.end()), replaced.end());
     edge_holes.reserve(3 * replaced.size());
@@ -166,17 +166,17 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
         vertex_holes.push_back(h.to().idx());
       }
     for (int f : replaced) out.delete_face(FaceHandle(f), false);
+    for (const Vec3& p : patch.vertices) out.add_vertex(to_om(p));  // patch index == mesh index
   };
   // The patch faces' own plan for the one-pass stitch needs no mesh: it is made on the other
-  // core while the replaced faces are deleted.
+  // core while the replaced faces are deleted and the patch's vertices added.
   StitchPlan plan;
-  tbb::parallel_invoke([&] { plan = plan_stitch(patch.faces); }, delete_replaced);
+  tbb::parallel_invoke([&] { plan = plan_stitch(patch.faces); }, delete_replaced_add_vertices);
 
   auto fail = [&](const std::string& what) {
     out.clear();
     GEOTEXT_ASSERT(false, what);
   };
-  for (const Vec3& p : patch.vertices) out.add_vertex(to_om(p));  // patch index == mesh index
   // Mostly the patch fills the replaced faces' hole exactly, in one pass; otherwise (a hole
   // opening into the mesh's own border, a second fan at a vertex) add_face re-links or
   // refuses face by face.

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <string>
-#include <unordered_map>
 
 #include "core/base/errors.h"
+#include "core/base/index_map.h"
 
 namespace geotext {
 
@@ -13,7 +13,6 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
   if (patches.empty()) return out;
   out.base_vertex_count = patches[0]->base_vertex_count;
   out.text_only = patches[0]->text_only;
-  std::unordered_map<int, size_t> owner;  // replaced base face -> patch index
   // The shading fields are optional (a patch made by hand may lack them); the merge keeps
   // them only when every input has them, so they stay aligned with vertices and faces.
   bool normals = true, kinds = true, glyphs = true, flagged = false;
@@ -23,6 +22,17 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
     glyphs = glyphs && p->face_glyph.size() == p->faces.size();
     flagged = flagged || !p->face_intersects.empty();
   }
+  size_t vertices = 0, faces = 0, replaced = 0;
+  for (const TextPatch* p : patches)
+    vertices += p->vertices.size(), faces += p->faces.size(), replaced += p->replaced_faces.size();
+  out.vertices.reserve(vertices);
+  out.faces.reserve(faces);
+  out.face_is_text.reserve(faces);
+  if (normals) out.vertex_normals.reserve(vertices);
+  if (kinds) out.face_kind.reserve(faces);
+  if (glyphs) out.face_glyph.reserve(faces);
+  out.replaced_faces.reserve(replaced);
+  IndexMap owner(patches.size() > 1 ? replaced : 0);  // replaced base face -> patch index
   for (size_t i = 0; i < patches.size(); ++i) {
     const TextPatch& p = *patches[i];
     GEOTEXT_ASSERT(p.base_vertex_count == out.base_vertex_count,
@@ -30,10 +40,12 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
     GEOTEXT_ASSERT(p.face_is_text.size() == p.faces.size(), "face_is_text size");
     int shared = 0;
     size_t other = 0;
-    for (int f : p.replaced_faces) {
-      auto [it, inserted] = owner.emplace(f, i);
-      if (!inserted) ++shared, other = it->second;
-    }
+    // A single patch's faces are its own: only a second one can overlap the first.
+    if (patches.size() > 1)
+      for (int f : p.replaced_faces) {
+        auto [at, inserted] = owner.emplace(f, static_cast<int>(i));
+        if (!inserted) ++shared, other = static_cast<size_t>(*at);
+      }
     if (shared > 0)
       throw InputError("items[" + std::to_string(other) + "] and items[" + std::to_string(i) +
                        "] overlap: their text covers " + std::to_string(shared) +

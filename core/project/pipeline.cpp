@@ -12,6 +12,7 @@
 
 #include "core/base/errors.h"
 #include "core/base/format_number.h"
+#include "core/base/index_map.h"
 #include "core/base/timing.h"
 #include "core/patch/apply_patch.h"
 #include "core/patch/build_groups_ahead.h"
@@ -92,9 +93,13 @@ void check_region(const PipelineMesh& pm, const TextPatch& patch, size_t index) 
                     " non-manifold edges; " + std::to_string(pm.load.dropped_faces) +
                     " faces were dropped on loading)"
               : "";
+  // Each corner once (in the order of its first face, so the first vertex named is the same),
+  // a corner being shared by about six replaced faces.
+  IndexMap checked(patch.replaced_faces.size());
   for (int f : patch.replaced_faces) {
     OpenMesh::FaceHandle fh(f);
     for (auto v : mesh.fv_range(fh)) {
+      if (!checked.emplace(v.idx(), 0).second) continue;
       // Named only for an error: formatting it for every corner cost more than the checks.
       auto at = [&] {
         const Vec3 p = to_glm(mesh.point(v));
