@@ -9,22 +9,22 @@ set xlabel 'mesh faces'
 set ylabel 'ms (median)'
 set multiplot layout 1,2
 $far << EOD
-14696 0.164215 0.000242 1.99968 0.374391 0.103107 0.368821 3.39825 40.8552
-19816 0.148794 0.000268 1.9502 0.367197 0.104088 0.368973 3.3298 NaN
-35176 0.152761 0.000241 1.99863 0.373172 0.103597 0.363071 3.35998 NaN
-96616 0.149775 0.000233 1.95113 0.391346 0.102354 0.350526 3.35395 NaN
-342376 0.148664 0.000231 2.20075 0.444826 0.100109 0.352871 3.59116 NaN
-1325416 0.153341 0.000231 3.89717 0.447836 0.100442 0.353141 5.36727 NaN
+14696 0.153442 0.000221 1.90632 0.36778 0.105119 0.347901 3.25402 41.8026
+19816 0.147982 0.000248 1.95768 0.383841 0.103937 0.359103 3.31894 NaN
+35176 0.15263 0.000222 1.95792 0.372846 0.103513 0.340808 3.30958 NaN
+96616 0.149245 0.000241 1.91985 0.410473 0.102986 0.346599 3.28686 NaN
+342376 0.150709 0.000223 2.1601 0.43044 0.100991 0.333424 3.58611 NaN
+1325416 0.153773 0.000244 3.76081 0.456325 0.102915 0.329397 5.17765 NaN
 EOD
 set title 'bunny + far component, "GeoText" dynamic'
-plot $far using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope -0.008)', $far using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope -0.022)', $far using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.128)', $far using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.049)', $far using 1:6 with linespoints lw 2 pt 7 title 'collision (slope -0.008)', $far using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope -0.011)', $far using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.088)', NaN notitle
+plot $far using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.002)', $far using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.007)', $far using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.126)', $far using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.048)', $far using 1:6 with linespoints lw 2 pt 7 title 'collision (slope -0.005)', $far using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope -0.015)', $far using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.087)', NaN notitle
 $table << EOD
-3072 0.075054 0.00023 3.21452 0.316411 0.065516 0.249594 4.10607 25.7227
-14696 0.113044 0.000243 1.95261 0.345306 0.298715 0.340979 3.45102 40.8552
-268686 0.281836 0.000239 4.91219 0.768039 1.04414 0.889701 8.82406 295
-345928 0.199981 0.000228 3.68568 0.625048 0.843044 0.606734 7.08075 507.174
-1383712 0.377108 0.000243 11.4332 0.943456 1.76347 1.2799 18.5967 2547.92
+3072 0.076946 0.000221 2.48802 0.309598 0.066556 0.235438 3.40776 25.7491
+14696 0.112616 0.00023 1.91366 0.345507 0.305211 0.356438 3.37766 41.8026
+268686 0.287185 0.000232 4.72968 0.771357 1.03718 0.862389 8.54069 304.672
+345928 0.222052 0.000249 3.59087 0.614717 0.864553 0.593949 6.96297 488.882
+1383712 0.375362 0.000261 9.46254 0.935539 1.75635 1.19574 16.2846 2536.94
 EOD
 set title 'table models, "GeoText" static'
-plot $table using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.256)', $table using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.003)', $table using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.200)', $table using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.188)', $table using 1:6 with linespoints lw 2 pt 7 title 'collision (slope 0.507)', $table using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 0.258)', $table using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.239)', $table using 1:9 with linespoints lw 2 dt 2 pt 5 lc rgb 'black' title 'Boolean baseline total (slope 0.733)'
+plot $table using 1:2 with linespoints lw 2 pt 7 title 'outline mapping (slope 0.259)', $table using 1:3 with linespoints lw 2 pt 7 title 'curve generation (slope 0.024)', $table using 1:4 with linespoints lw 2 pt 7 title 'text generation (slope 0.212)', $table using 1:5 with linespoints lw 2 pt 7 title 'self-intersection (slope 0.189)', $table using 1:6 with linespoints lw 2 pt 7 title 'collision (slope 0.504)', $table using 1:7 with linespoints lw 2 pt 7 title 'output copy (slope 0.253)', $table using 1:8 with linespoints lw 2 pt 7 title 'total (slope 0.249)', $table using 1:9 with linespoints lw 2 dt 2 pt 5 lc rgb 'black' title 'Boolean baseline total (slope 0.730)'
 unset multiplot
