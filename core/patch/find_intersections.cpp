@@ -233,10 +233,10 @@ bool pair_intersects(const Soup& soup, int a, int b) {
 
 using PairList = std::vector<std::pair<int, int>>;
 
-// Appends the intersecting pairs (a, b), a <= b, among the candidates CGAL reports to `out`,
-// those `tested(a, b)` lets through; every 4096 candidates it looks at *cancel.
+// A candidate pair's test, for a search whose pieces keep their own lists: appends the pair
+// (a, b), a <= b, to `out` when `tested(a, b)` lets it through and it intersects; every 4096
+// candidates (counted in `candidates`) it looks at *cancel.
 auto every_pair = [](int, int) { return true; };
-// The same as a function of the candidate and where it goes, for searches that run in pieces.
 template <class Tested = decltype(every_pair)>
 auto collector(const Soup& soup, const std::atomic<bool>* cancel, Tested tested = every_pair) {
   return [&soup, cancel, tested](const Box* x, const Box* y, PairList& out, size_t& candidates) {
@@ -245,6 +245,7 @@ auto collector(const Soup& soup, const std::atomic<bool>* cancel, Tested tested 
     if (tested(a, b) && pair_intersects(soup, a, b)) out.push_back({a, b});
   };
 }
+// The same bound to one list, as CGAL's box searches call it.
 template <class Tested = decltype(every_pair)>
 auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& out,
                   size_t& candidates, Tested tested = every_pair) {
@@ -336,32 +337,32 @@ bool sweep_pairs(std::vector<const Box*>& boxes, PairList& out, Collect collect,
   const size_t pieces = (n + kBoxesPerPiece - 1) / kBoxesPerPiece;
   std::vector<PairList> found(pieces);
   tbb::parallel_for(size_t{0}, pieces, [&](size_t piece) {
-  std::vector<uint32_t> hit(n);
-  size_t candidates = 0;
-  for (size_t i = piece * kBoxesPerPiece; i < std::min(n, (piece + 1) * kBoxesPerPiece); ++i) {
-    const Across bound = reach_of(across[i]);
-    size_t k = 0;
-    for (uint32_t j = static_cast<uint32_t>(i + 1); j < end[i]; ++j) {
-      hit[k] = j;  // kept when it meets box i
-      k += within(across[j], bound);
-    }
-    if (settle_neighbours) {
-      const std::array<int, 3> t = corners[i];
-      const bool here = separated[i];
-      size_t kept = 0;
-      for (size_t m = 0; m < k; ++m) {
-        const uint32_t j = hit[m];
-        const std::array<int, 3>& o = corners[j];
-        const bool neighbours = (t[0] == o[0]) | (t[0] == o[1]) | (t[0] == o[2]) | (t[1] == o[0]) |
-                                (t[1] == o[1]) | (t[1] == o[2]) | (t[2] == o[0]) | (t[2] == o[1]) |
-                                (t[2] == o[2]);
-        hit[kept] = j;
-        kept += !((here | separated[j]) & neighbours);
+    std::vector<uint32_t> hit(n);
+    size_t candidates = 0;
+    for (size_t i = piece * kBoxesPerPiece; i < std::min(n, (piece + 1) * kBoxesPerPiece); ++i) {
+      const Across bound = reach_of(across[i]);
+      size_t k = 0;
+      for (uint32_t j = static_cast<uint32_t>(i + 1); j < end[i]; ++j) {
+        hit[k] = j;  // kept when it meets box i
+        k += within(across[j], bound);
       }
-      k = kept;
+      if (settle_neighbours) {
+        const std::array<int, 3> t = corners[i];
+        const bool here = separated[i];
+        size_t kept = 0;
+        for (size_t m = 0; m < k; ++m) {
+          const uint32_t j = hit[m];
+          const std::array<int, 3>& o = corners[j];
+          const bool neighbours = (t[0] == o[0]) | (t[0] == o[1]) | (t[0] == o[2]) | (t[1] == o[0]) |
+                                  (t[1] == o[1]) | (t[1] == o[2]) | (t[2] == o[0]) | (t[2] == o[1]) |
+                                  (t[2] == o[2]);
+          hit[kept] = j;
+          kept += !((here | separated[j]) & neighbours);
+        }
+        k = kept;
+      }
+      for (size_t m = 0; m < k; ++m) collect(boxes[i], boxes[hit[m]], found[piece], candidates);
     }
-    for (size_t m = 0; m < k; ++m) collect(boxes[i], boxes[hit[m]], found[piece], candidates);
-  }
   });
   for (const PairList& f : found) out.insert(out.end(), f.begin(), f.end());
   return true;
