@@ -265,12 +265,12 @@ auto collect_into(const Soup& soup, const std::atomic<bool>* cancel, PairList& o
 // (which also takes every set of kSplitAt boxes or more).
 // Every pair whose closed boxes meet is reported once, as the tree reports it (with some a
 // float's rounding apart, see Across), but for the pairs pair_intersects settles first
-// without looking at a point (two triangles sharing a
-// corner, one of them with every corner's fan separated): with `soup`'s fans known, those
-// are passed over here, from arrays in the sweep's own order, and never reported. They are
-// about two in three of a patch's candidates (each face's box meets those of its neighbours
-// around all three corners), and the call, the two triangles' lookups and their flags cost
-// more than the comparisons.
+// without looking at a point (two triangles sharing a corner, one of them with every
+// corner's fan separated): with `soup`'s fans known, those are passed over here, from
+// arrays in the sweep's own order, and never reported. They are about two in three of a
+// patch's candidates (each face's box meets those of its neighbours around all three
+// corners), and the call, the two triangles' lookups and their flags cost more than the
+// comparisons.
 constexpr size_t kMaxSweepPerBox = 256;
 
 // A box's extents across the sweep's axis, in floats stored as (low u, -high u, low w,
