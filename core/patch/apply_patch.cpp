@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <string>
 
-#include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include "core/base/errors.h"
 #include "core/mesh/stitch_faces.h"
@@ -140,8 +140,16 @@ void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out, std::vecto
 }
 
 void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
-                         const std::vector<int>& base_unused, std::vector<bool>* text_faces) {
+                         const std::vector<int>& base_unused, std::vector<bool>* text_faces,
+                         const std::function<void()>& beside) {
+  // `beside` is finished however this ends (it does not throw, so neither does the wait).
+  tbb::task_group besides;
+  struct Join {
+    tbb::task_group& tasks;
+    ~Join() { tasks.wait(); }
+  } join{besides};
   if (patch.text_only) {
+    if (beside) besides.run(beside);
     if (text_faces) text_faces->assign(patch.faces.size(), true);
     patch_to_mesh(patch, out);
     return;
@@ -168,10 +176,20 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
     for (int f : replaced) out.delete_face(FaceHandle(f), false);
     for (const Vec3& p : patch.vertices) out.add_vertex(to_om(p));  // patch index == mesh index
   };
-  // The patch faces' own plan for the one-pass stitch needs no mesh: it is made on the other
-  // core while the replaced faces are deleted and the patch's vertices added.
+  // The patch faces' own plan for the one-pass stitch needs no mesh: it is made here while
+  // another core deletes the replaced faces and adds the patch's vertices, and then goes on
+  // to `beside` (queued after the deletion, so taken after it).
+  tbb::task_group deleting;
+  deleting.run(delete_replaced_add_vertices);
+  if (beside) besides.run(beside);
   StitchPlan plan;
-  tbb::parallel_invoke([&] { plan = plan_stitch(patch.faces); }, delete_replaced_add_vertices);
+  try {
+    plan = plan_stitch(patch.faces);
+  } catch (...) {
+    deleting.wait();  // it writes `out`, which the caller may free on this exception
+    throw;
+  }
+  deleting.wait();
 
   auto fail = [&](const std::string& what) {
     out.clear();

@@ -3,6 +3,7 @@
 // everything before it costs only the size of the text region.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "core/patch/text_patch.h"
@@ -30,11 +31,15 @@ void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out,
 // apply_patch_to_copy, given the base's vertices no face uses (unused_vertices: a pass over
 // every vertex, which a caller applying many patches to one base makes once,
 // core/project/pipeline.h), then does what apply_patch does to that copy in the size of the
-// patch (a text-only patch replaces it).
+// patch (a text-only patch replaces it). `beside`, when given, is other work of the caller's
+// run on another core while the patch is applied (queued behind the deletion of the replaced
+// faces, the part of the patch's own work that another core takes), and finished before this
+// returns or throws; it must not throw.
 void copy_base(const Mesh& base, Mesh& out, size_t more_vertices, size_t more_faces);
 std::vector<int> unused_vertices(const Mesh& mesh);
 void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
-                         const std::vector<int>& base_unused, std::vector<bool>* text_faces = nullptr);
+                         const std::vector<int>& base_unused, std::vector<bool>* text_faces = nullptr,
+                         const std::function<void()>& beside = {});
 
 // The text-only solid of a patch built with text_only = true.
 Mesh patch_to_mesh(const TextPatch& patch);

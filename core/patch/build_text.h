@@ -9,6 +9,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -67,6 +68,13 @@ struct BuildOptions {
   // Cut each exact check in halves searched side by side: build_text sets it for a text built
   // in one piece (no other glyph group is built beside it to take the other core).
   bool cut_checks = false;
+  // Given the patch merged from glyph groups built apart and the checks that judge it (where
+  // the groups meet, the merged patch's topology), which it must run to the end before it
+  // returns, on any core: the patch is the one build_text returns unless those checks send
+  // the text to be built together. Work that needs only the patch (the output mesh) is done
+  // there beside them rather than after the report (docs/ARCHITECTURE.md, "Glyphs on both
+  // cores"). Not called for a text built together.
+  std::function<void(const TextPatch& patch, const std::function<void()>& checks)> around_group_checks;
 };
 
 struct BuildReport {

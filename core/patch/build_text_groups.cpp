@@ -171,14 +171,18 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
   }
   TextPatch patch = merge_patches(patches);
   // Where the groups meet, and the merged patch's topology: two checks of the same patch,
-  // side by side.
+  // side by side, and beside them whatever the caller does with the patch.
   std::vector<PatchIntersection> meeting;
   BuildReport merged;
-  tbb::parallel_invoke(
-      [&] {
-        if (opt.check_self_intersections) meeting = find_patch_parts_meeting(mesh, patch, group_of_face, opt.cancel);
-      },
-      [&] { merged = merge_reports(mesh, builds, patch, opt); });
+  auto meet = [&] {
+    if (opt.check_self_intersections) meeting = find_patch_parts_meeting(mesh, patch, group_of_face, opt.cancel);
+  };
+  auto report_merged = [&] { merged = merge_reports(mesh, builds, patch, opt); };
+  auto checks = [&] { tbb::parallel_invoke(meet, report_merged); };
+  if (opt.around_group_checks)
+    opt.around_group_checks(patch, checks);
+  else
+    checks();
   if (!meeting.empty()) return together();
   if (opt.check_self_intersections && !merged.valid_solid) return together();
   if (text_part) {  // left untouched, as build_text_together leaves it, when no group made one

@@ -1,9 +1,12 @@
 #include "core/project/pipeline.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <functional>
 #include <optional>
 #include <set>
 
@@ -224,7 +227,9 @@ void check_base_kept(const PipelineMesh& pm, PipelineResult& result) {
 
 PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, size_t index,
                             FontCache& fonts, const PipelineOptions& options,
-                            std::shared_ptr<const ItemFront> front, ItemReport& report) {
+                            std::shared_ptr<const ItemFront> front, ItemReport& report,
+                            std::function<void(const TextPatch&, const std::function<void()>&)>
+                                around_group_checks) {
   const auto t_item = Clock::now();
   check_item(item, index, pm.geometry.bbox.diagonal());
   PipelineItemResult out;
@@ -236,6 +241,7 @@ PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, siz
   build_opt.find_max_valid_offset = options.find_max_valid_offset;
   build_opt.query = &pm.query;
   build_opt.cancel = options.cancel;
+  build_opt.around_group_checks = std::move(around_group_checks);
   // Glyph groups the layout has moved past are built while it places the rest
   // (docs/ARCHITECTURE.md, "Glyphs on both cores").
   std::optional<GroupsAhead> ahead;
@@ -338,7 +344,10 @@ class BaseCopyBeside {
   BaseCopyBeside(const Mesh& base, Mesh& out) {
     // Room for a patch of this many vertices and faces; a larger one grows the arrays once.
     constexpr size_t kPatchRoom = 1 << 16;
-    tasks_.run([&base, &out] { copy_base(base, out, kPatchRoom, 2 * kPatchRoom); });
+    tasks_.run([this, &base, &out] {
+      copy_base(base, out, kPatchRoom, 2 * kPatchRoom);
+      done_.store(true, std::memory_order_release);
+    });
   }
   ~BaseCopyBeside() {
     try {
@@ -347,9 +356,28 @@ class BaseCopyBeside {
     }
   }
   void wait() { tasks_.wait(); }
+  // True once the copy is made (on any thread; wait() belongs to the thread that made this).
+  bool done() const { return done_.load(std::memory_order_acquire); }
 
  private:
   tbb::task_group tasks_;
+  std::atomic<bool> done_{false};
+};
+
+// The output applied to the copy of the base beside the checks between an item's glyph groups
+// (BuildOptions::around_group_checks), on the patch those checks judge. It stands when the
+// pipeline's merged patch turns out to be that one; otherwise the output is made again.
+struct OutputBeside {
+  bool made = false;
+  TextPatch patch;  // what it was made from: the parts apply_patch_to_copy reads
+  std::exception_ptr error;
+  double ms = 0.0;
+
+  bool made_from(const TextPatch& p) const {
+    return made && p.text_only == patch.text_only && p.base_vertex_count == patch.base_vertex_count &&
+           p.replaced_faces == patch.replaced_faces && p.vertices == patch.vertices &&
+           p.faces == patch.faces && p.face_is_text == patch.face_is_text;
+  }
 };
 
 // The picking BVH, with the geometry cache built into `geometry` on a oneTBB task beside it:
@@ -371,9 +399,15 @@ SurfaceQuery query_beside_geometry(const Mesh& mesh, MeshGeometry& geometry) {
 
 // build_output, onto the copy of the base made beside the run when there is one (the time
 // spent waiting for it counts as the output's).
-void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside* base_copy) {
+void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside* base_copy,
+                 const OutputBeside* beside = nullptr) {
   auto t0 = Clock::now();
   if (base_copy) base_copy->wait();
+  const bool made_beside = beside && beside->made_from(result.patch);
+  if (made_beside && beside->error) std::rethrow_exception(beside->error);
+  // A copy the output was made on beside the checks, from a patch that did not stand, is
+  // made again.
+  const bool copy_ready = base_copy && !(beside && beside->made);
   std::vector<const TextPatch*> parts;
   for (const PipelineItemResult& it : result.items)
     if (!it.text_part.faces.empty()) parts.push_back(&it.text_part);
@@ -381,14 +415,14 @@ void make_output(const PipelineMesh& pm, PipelineResult& result, BaseCopyBeside*
   if (result.patch.text_only) {
     patch_to_mesh(result.patch, result.output);
     result.output_text_faces.assign(result.output.n_faces(), true);
-  } else {
-    if (!base_copy)
+  } else if (!made_beside) {
+    if (!copy_ready)
       copy_base(pm.mesh, result.output, result.patch.vertices.size(), result.patch.faces.size());
     apply_patch_to_copy(pm.mesh, result.patch, result.output, pm.unused_vertices,
                         &result.output_text_faces);
   }
   Report& report = result.report;
-  report.times.apply_ms = ms_since(t0);
+  report.times.apply_ms = ms_since(t0) + (made_beside ? beside->ms : 0.0);
   report.counts.output_vertices = static_cast<int>(result.output.n_vertices());
   report.counts.output_faces = static_cast<int>(result.output.n_faces());
 }
@@ -471,10 +505,46 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
     if (options.on_stage) options.on_stage(stage, item);
   };
 
+  // One item: its patch is the output's, so the output is applied beside the checks between
+  // its glyph groups, once the copy of the base is ready (docs/ARCHITECTURE.md, "Glyphs on
+  // both cores").
+  OutputBeside beside;
+  std::function<void(const TextPatch&, const std::function<void()>&)> output_beside;
+  if (copy_beside && items.size() == 1)
+    output_beside = [&](const TextPatch& patch, const std::function<void()>& checks) {
+      if (beside.made || !base_copy || !base_copy->done()) return checks();
+      const auto t0 = Clock::now();
+      beside.made = true;
+      beside.patch = patch;
+      // The checks' own errors (Cancelled) go on to build_text; the output's are kept for
+      // make_output, which raises them only if this patch stands.
+      bool checked = false;
+      std::exception_ptr checks_error;
+      auto run_checks = [&] {
+        checked = true;
+        try {
+          checks();
+        } catch (...) {
+          checks_error = std::current_exception();
+        }
+      };
+      try {
+        apply_patch_to_copy(pm.mesh, patch, result.output, pm.unused_vertices,
+                            &result.output_text_faces, run_checks);
+      } catch (...) {
+        beside.error = std::current_exception();
+      }
+      beside.ms = ms_since(t0);
+      if (!checked) checks();  // the output failed before it could start them
+      if (checks_error) std::rethrow_exception(checks_error);
+    };
+
   for (size_t i = 0; i < items.size(); ++i) {
     ItemReport ir;
-    result.items.push_back(
-        run_item(pm, items[i], i, fonts, item_options, fronts.empty() ? nullptr : fronts[i], ir));
+    result.items.push_back(run_item(pm, items[i], i, fonts, item_options,
+                                    fronts.empty() ? nullptr : fronts[i], ir, output_beside));
+    // The output's time inside the build is its own (`apply`), not text generation.
+    if (beside.made) ir.times.text_generation_ms = std::max(0.0, ir.times.text_generation_ms - beside.ms);
     report.times += ir.times;
     report.counts += ir.counts;
     for (const std::string& w : ir.warnings) report.warnings.push_back(item_name(i) + ": " + w);
@@ -490,7 +560,7 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
 
   if (options.build_output) {
     checkpoint(options, PipelineStage::Output);
-    make_output(pm, result, base_copy ? &*base_copy : nullptr);
+    make_output(pm, result, base_copy ? &*base_copy : nullptr, &beside);
   }
   report.times.total_ms = ms_since(t_start);
   if (options.build_output && options.check_output) {

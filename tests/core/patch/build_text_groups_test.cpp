@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <functional>
+
 #include "core/mesh/make_shapes.h"
 #include "core/patch/apply_patch.h"
 #include "core/patch/check_patch.h"
@@ -159,6 +161,68 @@ TEST(BuildTextGroups, AnInvalidGroupReportsAsTheWholeText) {
   EXPECT_EQ(grouped.collisions.size(), whole.collisions.size());
   EXPECT_EQ(grouped.warnings, whole.warnings);
   EXPECT_TRUE(same_patch(g, w));
+}
+
+// The caller's work around the checks between the groups (BuildOptions::around_group_checks)
+// is given the merged patch, the one returned when the groups stand, and the checks it runs
+// decide that: the report is the one without it.
+TEST(BuildTextGroups, TheWorkAroundTheGroupChecksIsGivenThePatchReturned) {
+  ThreeGlyphs t;
+  BuildOptions opt;
+  opt.offset = 0.3;
+  opt.query = &t.fx.query;
+  BuildReport plain;
+  const TextPatch expected = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, &plain);
+  int calls = 0;
+  TextPatch given;
+  opt.around_group_checks = [&](const TextPatch& p, const std::function<void()>& checks) {
+    ++calls;
+    given = p;
+    checks();
+  };
+  BuildReport around;
+  const TextPatch g = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, &around);
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(same_patch(given, g));
+  EXPECT_TRUE(same_patch(g, expected));
+  EXPECT_EQ(around.glyph_groups, 3);
+  EXPECT_TRUE(around.valid_solid);
+  EXPECT_EQ(around.volume_change, plain.volume_change);
+  EXPECT_EQ(around.seamless, plain.seamless);
+}
+
+// Two glyphs engraved across a box's edge, one on the top and one on the side: each is a valid
+// solid alone, but their engravings meet inside the box. The merged patch the caller's work is
+// given is then not the one returned: the text is built together, and found invalid.
+TEST(BuildTextGroups, GroupsWhoseSolidsMeetGiveTheirMergedPatchButReturnTheWholeText) {
+  Mesh box = make_box({{10, 10, 2}, 10});
+  ContourFixture fx(box);
+  fx.polygon(at_height(square(3.7, -1.0, 4.8, 1.0), 1.0), +1, 0);  // top, z = 1, 0.2 from x = 5
+  fx.polygon({{5, -1.0, -0.7}, {5, 1.0, -0.7}, {5, 1.0, 0.8}, {5, -1.0, 0.8}}, +1, 1);  // side x = 5
+  ASSERT_EQ(group_glyph_contours(fx.geom, fx.all()).size(), 2u);
+  BuildOptions opt;
+  opt.offset = -1.0;
+  opt.query = &fx.query;
+  opt.find_max_valid_offset = false;
+  for (const MappedContour* c : fx.all()) {  // each glyph alone is valid
+    BuildReport alone;
+    build_text(box, fx.geom, {c}, opt, &alone);
+    EXPECT_TRUE(alone.valid_solid) << alone.invalid_reason;
+  }
+  int calls = 0;
+  TextPatch given;
+  opt.around_group_checks = [&](const TextPatch& p, const std::function<void()>& checks) {
+    ++calls;
+    given = p;
+    checks();
+  };
+  BuildReport report;
+  const TextPatch g = build_text(box, fx.geom, fx.all(), opt, &report);
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(report.glyph_groups, 1);
+  EXPECT_FALSE(report.valid_solid);
+  EXPECT_FALSE(given.faces.empty());
+  EXPECT_FALSE(same_patch(given, g));
 }
 
 }  // namespace

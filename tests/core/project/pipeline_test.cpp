@@ -147,26 +147,35 @@ TEST(Pipeline, SeveralItemsMergeOnTheBase) {
   EXPECT_EQ(two.report.output.components, 1);
 }
 
-// The output's copy of the base is made beside the build; the mesh is the one build_output
-// makes afterwards from the same result, face for face.
+// The output's copy of the base is made beside the build, and for one item of several glyph
+// groups the patch is applied to it beside the checks between the groups; either way the mesh
+// is the one build_output makes afterwards from the same result, face for face.
 TEST(Pipeline, OutputBuiltBesideTheRunIsTheOutputBuiltAfterIt) {
   FontCache fonts;
-  const std::vector<ProjectItem> items = {item_on_top("Lo", 1.0, 0.05), item_on_top("T", -1.2, -0.05)};
-  const PipelineResult beside = run_pipeline(*box_mesh(), items, fonts);
-  PipelineOptions later_options;
-  later_options.build_output = false;
-  PipelineResult later = run_pipeline(*box_mesh(), items, fonts, later_options);
-  EXPECT_EQ(later.output.n_faces(), 0u);
-  build_output(*box_mesh(), later);
-  ASSERT_GT(beside.output.n_faces(), box_mesh()->mesh.n_faces());
-  ASSERT_EQ(beside.output.n_faces(), later.output.n_faces());
-  ASSERT_EQ(beside.output.n_vertices(), later.output.n_vertices());
-  EXPECT_EQ(beside.output_text_faces, later.output_text_faces);
-  for (auto f : later.output.faces())
-    ASSERT_EQ(face_corners(beside.output, f), face_corners(later.output, f)) << "face " << f.idx();
-  for (auto v : later.output.vertices())
-    ASSERT_EQ(point(beside.output, v.idx()), point(later.output, v.idx())) << "vertex " << v.idx();
-  EXPECT_EQ(beside.report.counts.output_faces, static_cast<int>(later.output.n_faces()));
+  const std::vector<std::vector<ProjectItem>> projects = {
+      {item_on_top("Lo", 1.0, 0.05), item_on_top("T", -1.2, -0.05)}, {item_on_top("Lo T", 0.0, 0.06)}};
+  for (const std::vector<ProjectItem>& items : projects) {
+    SCOPED_TRACE(items.size());
+    const PipelineResult beside = run_pipeline(*box_mesh(), items, fonts);
+    if (items.size() == 1) {
+      EXPECT_GE(beside.report.items.at(0).counts.glyph_groups, 2);
+    }
+    EXPECT_TRUE(beside.report.valid_solid) << beside.report.invalid_reason;
+    PipelineOptions later_options;
+    later_options.build_output = false;
+    PipelineResult later = run_pipeline(*box_mesh(), items, fonts, later_options);
+    EXPECT_EQ(later.output.n_faces(), 0u);
+    build_output(*box_mesh(), later);
+    ASSERT_GT(beside.output.n_faces(), box_mesh()->mesh.n_faces());
+    ASSERT_EQ(beside.output.n_faces(), later.output.n_faces());
+    ASSERT_EQ(beside.output.n_vertices(), later.output.n_vertices());
+    EXPECT_EQ(beside.output_text_faces, later.output_text_faces);
+    for (auto f : later.output.faces())
+      ASSERT_EQ(face_corners(beside.output, f), face_corners(later.output, f)) << "face " << f.idx();
+    for (auto v : later.output.vertices())
+      ASSERT_EQ(point(beside.output, v.idx()), point(later.output, v.idx())) << "vertex " << v.idx();
+    EXPECT_EQ(beside.report.counts.output_faces, static_cast<int>(later.output.n_faces()));
+  }
 }
 
 TEST(Pipeline, OverlappingItemsAreRefused) {
