@@ -8,7 +8,9 @@
 namespace geotext {
 namespace {
 
-enum State : int { kQueued, kRunning, kWithdrawn };
+// A build's halves are each taken by one core: its own task, or build_text's thread
+// (draft_claimed, finish_claimed), whichever comes first.
+enum State : int { kQueued, kDrafting, kDrafted, kFinishing, kDone, kWithdrawn };
 
 }  // namespace
 
@@ -31,17 +33,23 @@ BuildOptions group_build_options(const BuildOptions& text_options) {
   return o;
 }
 
-GroupBuild build_group(const Mesh& mesh, const MeshGeometry& geom,
-                       const std::vector<const MappedContour*>& contours, const BuildOptions& group_options,
-                       const MappedText* text, bool text_part) {
-  GroupBuild b;
+void draft_group(const Mesh& mesh, const MeshGeometry& geom,
+                 const std::vector<const MappedContour*>& contours, const BuildOptions& group_options,
+                 const MappedText* text, GroupBuild& b) {
   try {
-    b.patch = build_text_together(mesh, geom, contours, group_options, &b.report, text,
-                                  text_part ? &b.text_part : nullptr);
+    b.draft = draft_text(mesh, geom, contours, group_options, text);
   } catch (...) {
     b.error = std::current_exception();
   }
-  return b;
+}
+
+void finish_group(GroupBuild& b, bool text_part) {
+  if (b.error) return;
+  try {
+    b.patch = finish_text(std::move(b.draft), &b.report, text_part ? &b.text_part : nullptr);
+  } catch (...) {
+    b.error = std::current_exception();
+  }
 }
 
 GroupsAhead::GroupsAhead(const Mesh& mesh, const MeshGeometry& geom, const BuildOptions& options,
@@ -106,17 +114,43 @@ void GroupsAhead::start(int root, const MappedText& text) {
   started_at_root_[root] = static_cast<int>(builds_.size());
   Build* build = b.get();
   builds_.push_back(std::move(b));
+  // Each half the build's own task finds untaken, it does (a withdrawn build has neither).
   auto run = [this, build] {
-    int queued = kQueued;
-    if (!build->state.compare_exchange_strong(queued, kRunning)) return;  // withdrawn
-    BuildOptions o = options_;
-    o.cancel = &build->stop;
-    build->result = build_group(mesh_, geom_, build->contours, o, &build->text, text_part_);
+    draft(*build);
+    finish_half(*build);
   };
   // Spawned in an isolation region of its own: a thread waiting inside another region (the
   // layout's parallel loops, which run_pipeline isolates) never takes it, so a build cannot
   // stall the layout; an idle core steals it.
   tbb::this_task_arena::isolate([&] { tasks_.run(run); });
+}
+
+bool GroupsAhead::draft(Build& b) {
+  int queued = kQueued;
+  if (!b.state.compare_exchange_strong(queued, kDrafting)) return false;
+  BuildOptions o = options_;
+  o.cancel = &b.stop;
+  draft_group(mesh_, geom_, b.contours, o, &b.text, b.result);
+  b.state.store(kDrafted);
+  return true;
+}
+
+bool GroupsAhead::finish_half(Build& b) {
+  int drafted = kDrafted;
+  if (!b.state.compare_exchange_strong(drafted, kFinishing)) return false;
+  finish_group(b.result, text_part_);
+  b.state.store(kDone);
+  return true;
+}
+
+void GroupsAhead::draft_claimed() {
+  for (const auto& b : builds_)
+    if (b->claimed) draft(*b);
+}
+
+void GroupsAhead::finish_claimed(GroupBuild* result) {
+  for (const auto& b : builds_)
+    if (b->claimed && &b->result == result) finish_half(*b);
 }
 
 GroupBuild* GroupsAhead::claim(const std::vector<int>& glyphs) {
@@ -137,6 +171,8 @@ void GroupsAhead::drop() {
     b->stop = true;
     int queued = kQueued;
     b->state.compare_exchange_strong(queued, kWithdrawn);
+    int drafted = kDrafted;  // a draft nobody takes is not finished
+    b->state.compare_exchange_strong(drafted, kWithdrawn);
   }
 }
 
@@ -144,6 +180,13 @@ void GroupsAhead::finish() {
   if (builds_.empty()) return;
   drop();
   tasks_.wait();
+  // Every claimed build's task has run: what it found taken, the taker has done, but a
+  // claimed build drafted here after its task passed it by is still to finish.
+  for (const auto& b : builds_)
+    if (b->claimed) {
+      draft(*b);
+      finish_half(*b);
+    }
 }
 
 }  // namespace geotext

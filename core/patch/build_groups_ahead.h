@@ -25,6 +25,7 @@ struct GroupBuild {
   TextPatch patch, text_part;
   BuildReport report;
   std::exception_ptr error;
+  TextDraftPtr draft;  // between draft_group and finish_group
 };
 
 // The options a glyph group is built with when the text is built in groups: an invalid group
@@ -32,12 +33,15 @@ struct GroupBuild {
 // the groups themselves take the cores.
 BuildOptions group_build_options(const BuildOptions& text_options);
 
-// One glyph group built as build_text builds it (with group_build_options), its exception
-// kept in the result: the one call behind a group built in build_text and one built ahead,
-// so that a build taken stands for the group's own.
-GroupBuild build_group(const Mesh& mesh, const MeshGeometry& geom,
-                       const std::vector<const MappedContour*>& contours, const BuildOptions& group_options,
-                       const MappedText* text, bool text_part);
+// One glyph group built as build_text builds it (with group_build_options), in the halves
+// of build_text_together (draft_text, finish_text), its exception kept in the result: the
+// calls behind a group built in build_text and one built ahead, so that a build taken stands
+// for the group's own. draft_group leaves the draft in b.draft or the error in b.error;
+// finish_group then makes the patch (or keeps the error).
+void draft_group(const Mesh& mesh, const MeshGeometry& geom,
+                 const std::vector<const MappedContour*>& contours, const BuildOptions& group_options,
+                 const MappedText* text, GroupBuild& b);
+void finish_group(GroupBuild& b, bool text_part);
 
 class GroupsAhead {
  public:
@@ -59,6 +63,13 @@ class GroupsAhead {
   // build_text's side, once the layout is done: the build started for exactly these glyphs
   // (ascending), complete after finish(); null when none was (the caller builds the group).
   GroupBuild* claim(const std::vector<int>& glyphs);
+  // Drafts, on the calling thread, every claimed build no core has begun: with every draft
+  // made before any check, a core that comes free takes a whole check (docs/ARCHITECTURE.md,
+  // "Glyphs on both cores").
+  void draft_claimed();
+  // Finishes the claimed build `b` (a claim's result) on the calling thread if it is drafted
+  // and no core has taken its finish; otherwise leaves it to the core that has.
+  void finish_claimed(GroupBuild* b);
   // Stops every build not claimed (each at its next checkpoint), without waiting.
   void drop();
   // drop(), then waits for every build.
@@ -70,6 +81,9 @@ class GroupsAhead {
  private:
   struct Build;
   void start(int root, const MappedText& text);
+  // The build's halves, each done here unless another core has taken it; true when done here.
+  bool draft(Build& b);
+  bool finish_half(Build& b);
 
   const Mesh& mesh_;
   const MeshGeometry& geom_;

@@ -551,22 +551,38 @@ Tried translate_in_places(const Mesh& mesh, const Prepared& p, Tried best, doubl
 // free of intersections wins, failing that the one with the fewest intersecting pairs.
 // Without the check, the first field. The directions built are kept in `store` (a deque:
 // its elements stay put), which the result's `dirs` point into.
+// The unchecked candidate of one field; its directions are kept in `store`.
+Tried make_candidate(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p, const Field& f,
+                     double d, const BuildOptions& opt, std::deque<Directions>& store) {
+  Tried t;
+  t.field = f.name;
+  store.push_back(make_directions(mesh, geom, p, f, d));
+  t.dirs = every_piece(p, store.back());
+  t.built = make_patch(mesh, p, t.dirs, d, opt.text_only);
+  return t;
+}
+
+// `made`: the first field's candidate, made beforehand (make_candidate), its directions the
+// last in `store`.
 Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
                  const std::vector<Field>& fields, double d, const BuildOptions& opt,
-                 std::deque<Directions>& store, bool translate = true, bool with_topology = true) {
+                 std::deque<Directions>& store, bool translate = true, bool with_topology = true,
+                 std::optional<Tried> made = std::nullopt) {
   auto finish = [&](Tried t) {
     return translate ? translate_in_places(mesh, p, std::move(t), d, opt, store) : t;
   };
   std::optional<Tried> best;
-  const size_t first = store.size();
+  const size_t first = store.size() - (made ? 1 : 0);  // fields.front()'s directions
   std::vector<std::map<int, int>> dirty;  // per field: pairs per piece
   for (const Field& f : fields) {
     throw_if_cancelled(opt.cancel);
     Tried t;
-    t.field = f.name;
-    store.push_back(make_directions(mesh, geom, p, f, d));
-    t.dirs = every_piece(p, store.back());
-    t.built = make_patch(mesh, p, t.dirs, d, opt.text_only);
+    if (made) {
+      t = std::move(*made);
+      made.reset();
+    } else {
+      t = make_candidate(mesh, geom, p, f, d, opt, store);
+    }
     if (!opt.check_self_intersections) return t;
     check_candidate(mesh, t, opt, with_topology);
     if (t.pairs.empty() && t.built.folded_faces == 0) return t;
@@ -607,13 +623,35 @@ Tried build_best(const Mesh& mesh, const MeshGeometry& geom, const Prepared& p,
 
 }  // namespace
 
-TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
-                              const std::vector<const MappedContour*>& contours,
-                              const BuildOptions& opt, BuildReport* report, const MappedText* text,
-                              TextPatch* text_part) {
-  BuildReport local_report;
-  BuildReport& rep = report ? *report : local_report;
-  rep = BuildReport{};
+// build_text_together's state between its halves. `prepared` and the candidates point into
+// it (at `region`, into `directions`): a draft stays where draft_text made it.
+struct TextDraft {
+  const Mesh* mesh = nullptr;
+  const MeshGeometry* geom = nullptr;
+  std::vector<const MappedContour*> contours;
+  BuildOptions opt;
+  const MappedText* text = nullptr;
+  BuildReport rep;
+  TextRegion region;
+  Prepared prepared;
+  std::vector<Field> fields;
+  std::deque<Directions> directions;
+  std::optional<Tried> first;  // the first field's candidate, unchecked
+  double ms_first = 0;         // making it: part of the choice, so of ms_self_intersection
+};
+
+void TextDraftDeleter::operator()(TextDraft* draft) const { delete draft; }
+
+TextDraftPtr draft_text(const Mesh& mesh, const MeshGeometry& geom,
+                        const std::vector<const MappedContour*>& contours, const BuildOptions& opt,
+                        const MappedText* text) {
+  TextDraftPtr draft(new TextDraft);
+  draft->mesh = &mesh;
+  draft->geom = &geom;
+  draft->contours = contours;
+  draft->opt = opt;
+  draft->text = text;
+  BuildReport& rep = draft->rep;
   const double d = opt.offset;
   if (!std::isfinite(d)) throw InputError("offset must be a finite number (got " + std::to_string(d) + ")");
   double diag = geom.bbox.diagonal();
@@ -642,7 +680,8 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
   t0 = Clock::now();
   LabelOptions label = opt.label;
   if (text) label.min_piece_width = std::max(label.min_piece_width, opt.min_piece_width_em * text->scale);
-  TextRegion region = label_winding(mesh, geom, overlay, contours, label);
+  draft->region = label_winding(mesh, geom, overlay, contours, label);
+  const TextRegion& region = draft->region;
   rep.ms_label = ms_since(t0);
   rep.winding_consistent = region.winding_consistent;
   rep.text_faces = region.text_triangle_count;
@@ -665,12 +704,32 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
   //    exact intersection check is part of choosing, so its time counts as the check's.
   throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
-  const Prepared prepared = prepare(mesh, geom, region, contours);
-  const std::vector<Field> fields = fields_for(opt.normals, opt.smooth_radius, d);
+  draft->prepared = prepare(mesh, geom, region, contours);
+  draft->fields = fields_for(opt.normals, opt.smooth_radius, d);
   rep.ms_offset = ms_since(t0);
+  throw_if_cancelled(opt.cancel);
   t0 = Clock::now();
-  std::deque<Directions> directions;
-  Tried chosen = build_best(mesh, geom, prepared, fields, d, opt, directions);
+  draft->first = make_candidate(mesh, geom, draft->prepared, draft->fields.front(), d, opt, draft->directions);
+  draft->ms_first = ms_since(t0);
+  return draft;
+}
+
+TextPatch finish_text(TextDraftPtr draft, BuildReport* report, TextPatch* text_part) {
+  GEOTEXT_ASSERT(draft && draft->first, "finish_text: a draft is finished once");
+  const Mesh& mesh = *draft->mesh;
+  const MeshGeometry& geom = *draft->geom;
+  const BuildOptions& opt = draft->opt;
+  const MappedText* text = draft->text;
+  const TextRegion& region = draft->region;
+  const Prepared& prepared = draft->prepared;
+  BuildReport local_report;
+  BuildReport& rep = report ? *report : local_report;
+  rep = std::move(draft->rep);
+  const double d = opt.offset;
+  const double diag = geom.bbox.diagonal();
+  auto t0 = Clock::now();
+  Tried chosen = build_best(mesh, geom, prepared, draft->fields, d, opt, draft->directions, true, true,
+                            std::move(draft->first));
   TextPatch patch = std::move(chosen.built.patch);
   rep.offset_field = chosen.field;
   rep.text_area = chosen.built.text_area;
@@ -686,7 +745,7 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
           static_cast<int>(find_patch_intersections(mesh, solid.patch, opt.query, opt.cut_checks).size());
     *text_part = std::move(solid.patch);
   }
-  rep.ms_self_intersection = ms_since(t0);
+  rep.ms_self_intersection = draft->ms_first + ms_since(t0);
 
   // 4. Checks.
   throw_if_cancelled(opt.cancel);
@@ -754,6 +813,14 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
   }
   count_patch(mesh, patch, opt.text_only, rep);
   return patch;
+}
+
+TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
+                              const std::vector<const MappedContour*>& contours,
+                              const BuildOptions& opt, BuildReport* report, const MappedText* text,
+                              TextPatch* text_part) {
+  if (report) *report = BuildReport{};
+  return finish_text(draft_text(mesh, geom, contours, opt, text), report, text_part);
 }
 
 void count_patch(const Mesh& mesh, const TextPatch& patch, bool text_only, BuildReport& report) {

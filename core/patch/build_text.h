@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -158,5 +159,22 @@ TextPatch build_text_together(const Mesh& mesh, const MeshGeometry& geom,
                               const std::vector<const MappedContour*>& contours,
                               const BuildOptions& opt = {}, BuildReport* report = nullptr,
                               const MappedText* text = nullptr, TextPatch* text_part = nullptr);
+
+// build_text_together in two halves, for a caller building several texts side by side (glyph
+// groups): draft_text cuts, labels and makes the first direction field's patch, unchecked;
+// finish_text checks it and goes on as build_text_together does, with the same result.
+// Drafting every text before finishing any lets the checks, most of the work, spread over
+// the cores that come free (docs/ARCHITECTURE.md, "Glyphs on both cores"). A draft keeps
+// references to the mesh, its geometry, the contours and the text; draft_text throws what
+// build_text_together throws before its checks.
+struct TextDraft;
+struct TextDraftDeleter {
+  void operator()(TextDraft* draft) const;
+};
+using TextDraftPtr = std::unique_ptr<TextDraft, TextDraftDeleter>;
+TextDraftPtr draft_text(const Mesh& mesh, const MeshGeometry& geom,
+                        const std::vector<const MappedContour*>& contours, const BuildOptions& opt = {},
+                        const MappedText* text = nullptr);
+TextPatch finish_text(TextDraftPtr draft, BuildReport* report = nullptr, TextPatch* text_part = nullptr);
 
 }  // namespace geotext

@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <exception>
@@ -143,12 +144,28 @@ TextPatch build_text(const Mesh& mesh, const MeshGeometry& geom,
       built_ahead[i] = ahead->claim(glyphs);
     if (!built_ahead[i]) todo.push_back(i);
   }
+  // Every group's draft first (cut, labels, the first field's patch), then the checks that
+  // finish them, each a task of its own: a core that comes free (from the groups built ahead)
+  // takes a whole check rather than waiting for the last group's (docs/ARCHITECTURE.md,
+  // "Glyphs on both cores"). The drafts of the groups built ahead that no core has begun are
+  // made here too; a claimed build's own task, stolen by a free core, finishes it as well.
+  if (ahead) ahead->draft_claimed();
+  std::vector<std::vector<const MappedContour*>> own(todo.size());
   tbb::parallel_for(size_t{0}, todo.size(), [&](size_t t) {
-    const size_t i = todo[t];
-    std::vector<const MappedContour*> own;
-    for (int c : groups[i]) own.push_back(contours[c]);
-    builds[i] = build_group(mesh, geom, own, group_opt, text, text_part != nullptr);
+    for (int c : groups[todo[t]]) own[t].push_back(contours[c]);
+    draft_group(mesh, geom, own[t], group_opt, text, builds[todo[t]]);
   });
+  {
+    // This thread takes the newest task first and a free core the oldest: the groups built
+    // ahead (whose own tasks, older still, a free core may also take) are queued first.
+    tbb::task_group finishing;
+    if (ahead)
+      for (GroupBuild* b : built_ahead)
+        if (b) finishing.run([ahead, b] { ahead->finish_claimed(b); });
+    for (size_t i : todo)
+      finishing.run([&builds, i, want_part = text_part != nullptr] { finish_group(builds[i], want_part); });
+    finishing.wait();
+  }
   if (ahead) {
     ahead->finish();
     for (size_t i = 0; i < groups.size(); ++i)

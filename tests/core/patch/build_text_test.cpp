@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
+#include "core/base/errors.h"
 #include "core/patch/apply_patch.h"
 #include "core/patch/check_patch.h"
 #include "core/mesh/make_shapes.h"
@@ -151,6 +154,43 @@ TEST(BuildText, EngravingThroughAThinPlateIsReported) {
   for (const auto& w : rep.warnings) named |= w.find("goes through the part") != std::string::npos;
   EXPECT_TRUE(named);
   EXPECT_GT(rep.self_intersections, 0);  // the groove floor pierces the plate's bottom
+}
+
+// build_text_together in its halves (draft_text, finish_text) is the same build: a valid
+// emboss, whose first field's patch stands, and an engraving through the plate, which goes on
+// through the other fields, the translations and the largest valid offset's bisection.
+TEST(BuildText, TheDraftFinishedIsTheWholeBuild) {
+  Plate p;
+  for (double d : {0.3, -2.5}) {
+    BuildOptions opt;
+    opt.offset = d;
+    opt.query = &p.fx.query;
+    BuildReport whole_report, halves_report;
+    TextPatch whole_part, halves_part;
+    const TextPatch whole = build_text_together(p.mesh, p.fx.geom, p.fx.all(), opt, &whole_report, nullptr, &whole_part);
+    TextDraftPtr draft = draft_text(p.mesh, p.fx.geom, p.fx.all(), opt);
+    ASSERT_TRUE(draft);
+    const TextPatch halves = finish_text(std::move(draft), &halves_report, &halves_part);
+    EXPECT_EQ(halves.vertices, whole.vertices) << d;
+    EXPECT_EQ(halves.faces, whole.faces);
+    EXPECT_EQ(halves.replaced_faces, whole.replaced_faces);
+    EXPECT_EQ(halves.face_intersects, whole.face_intersects);
+    EXPECT_EQ(halves_part.faces, whole_part.faces);
+    EXPECT_EQ(halves_report.valid_solid, whole_report.valid_solid);
+    EXPECT_EQ(halves_report.valid_solid, d > 0);
+    EXPECT_EQ(halves_report.self_intersections, whole_report.self_intersections);
+    EXPECT_EQ(halves_report.offset_field, whole_report.offset_field);
+    EXPECT_EQ(halves_report.max_valid_offset, whole_report.max_valid_offset);
+    EXPECT_EQ(halves_report.volume_change, whole_report.volume_change);
+    EXPECT_EQ(halves_report.text_faces, whole_report.text_faces);
+    EXPECT_EQ(halves_report.faces_cut, whole_report.faces_cut);
+    EXPECT_EQ(halves_report.warnings, whole_report.warnings);
+    EXPECT_EQ(halves_report.invalid_reason, whole_report.invalid_reason);
+  }
+  // Bad input is refused by the first half, as by the whole build.
+  BuildOptions bad;
+  bad.offset = std::numeric_limits<double>::infinity();
+  EXPECT_THROW(draft_text(p.mesh, p.fx.geom, p.fx.all(), bad), InputError);
 }
 
 // Two overlapping outlines (winding 2 where they overlap) emboss their union once.
