@@ -176,17 +176,31 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
     for (int f : replaced) out.delete_face(FaceHandle(f), false);
     for (const Vec3& p : patch.vertices) out.add_vertex(to_om(p));  // patch index == mesh index
   };
+  // Those edges and corners in order, for the closing of the holes (only this function's own
+  // lists: it runs beside the stitch).
+  auto order_holes = [&] {
+    std::sort(edge_holes.begin(), edge_holes.end());
+    edge_holes.erase(std::unique(edge_holes.begin(), edge_holes.end()), edge_holes.end());
+    std::sort(vertex_holes.begin(), vertex_holes.end());
+    vertex_holes.erase(std::unique(vertex_holes.begin(), vertex_holes.end()), vertex_holes.end());
+  };
   // The patch faces' own plan for the one-pass stitch needs no mesh: it is made here while
   // another core deletes the replaced faces and adds the patch's vertices, and then goes on
-  // to `beside` (queued after the deletion, so taken after it).
-  tbb::task_group deleting;
-  deleting.run(delete_replaced_add_vertices);
-  if (beside) besides.run(beside);
+  // to `beside` and to ordering the holes (queued by the deletion, so that this thread,
+  // waiting for it, cannot take them first; what the other core leaves, this one takes
+  // when it needs the holes or at the end).
+  tbb::task_group deleting, ordering;
+  deleting.run([&] {
+    delete_replaced_add_vertices();
+    ordering.run(order_holes);
+    if (beside) besides.run(beside);
+  });
   StitchPlan plan;
   try {
     plan = plan_stitch(patch.faces);
   } catch (...) {
-    deleting.wait();  // it writes `out`, which the caller may free on this exception
+    deleting.wait();  // they write `out`, which the caller may free on this exception
+    ordering.wait();
     throw;
   }
   deleting.wait();
@@ -204,17 +218,22 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
       if (!f.is_valid()) fail("apply_patch: a face could not be stitched (non-manifold patch)");
     }
 
-  std::sort(edge_holes.begin(), edge_holes.end());
-  edge_holes.erase(std::unique(edge_holes.begin(), edge_holes.end()), edge_holes.end());
+  ordering.wait();
   edge_holes.erase(std::remove_if(edge_holes.begin(), edge_holes.end(),
                                   [&](int e) { return !out.status(EdgeHandle(e)).deleted(); }),
                    edge_holes.end());
   // Every vertex no face uses is dropped: the replaced region's interior, vertices the base
   // already had unused, and patch vertices no patch face names; none other can be unused.
+  // The corners come sorted from the deletion, the base's unused vertices sorted from the
+  // load, and the patch's own after every base vertex.
+  GEOTEXT_ASSERT(std::is_sorted(base_unused.begin(), base_unused.end()),
+                 "apply_patch_to_copy: the base's unused vertices are not in order");
+  const size_t corners = vertex_holes.size();
   vertex_holes.insert(vertex_holes.end(), base_unused.begin(), base_unused.end());
-  for (int v = nb; v < static_cast<int>(out.n_vertices()); ++v) vertex_holes.push_back(v);
-  std::sort(vertex_holes.begin(), vertex_holes.end());
+  std::inplace_merge(vertex_holes.begin(), vertex_holes.begin() + static_cast<std::ptrdiff_t>(corners),
+                     vertex_holes.end());
   vertex_holes.erase(std::unique(vertex_holes.begin(), vertex_holes.end()), vertex_holes.end());
+  for (int v = nb; v < static_cast<int>(out.n_vertices()); ++v) vertex_holes.push_back(v);
   vertex_holes.erase(std::remove_if(vertex_holes.begin(), vertex_holes.end(),
                                     [&](int v) { return out.halfedge_handle(VertexHandle(v)).is_valid(); }),
                      vertex_holes.end());

@@ -28,7 +28,7 @@ void apply_patch(const Mesh& base, const TextPatch& patch, Mesh& out,
 // apply_patch in two steps, so that the copy (the O(mesh) part) can run before the patch is
 // known, beside its build: copy_base puts the base's arrays into `out` with room for that
 // many more vertices and faces (a larger patch only makes the arrays grow once);
-// apply_patch_to_copy, given the base's vertices no face uses (unused_vertices: a pass over
+// apply_patch_to_copy, given the base's vertices no face uses, ascending (unused_vertices: a pass over
 // every vertex, which a caller applying many patches to one base makes once,
 // core/project/pipeline.h), then does what apply_patch does to that copy in the size of the
 // patch (a text-only patch replaces it). `beside`, when given, is other work of the caller's
