@@ -130,9 +130,12 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
   for (double L : length) bound += L * L / (4 * M_PI);
   bound *= opt.outside_area_factor;
 
-  // Sorted arrays rather than hash sets: the flood fill below asks about every edge of every
-  // face it visits, and most answers are no.
-  auto touched = [&](int f) { return std::binary_search(ov.touched_faces.begin(), ov.touched_faces.end(), f); };
+  // The flood fill below asks about every edge of every face it visits: the faces the cut
+  // touched in a hash set (a binary search mispredicts its way through each), the rarer
+  // tagged base edges in a sorted array.
+  IndexMap touched_set(ov.touched_faces.size());
+  for (int f : ov.touched_faces) touched_set.emplace(f, 0);
+  auto touched = [&](int f) { return touched_set.contains(f); };
   // Base edges (by their base vertices) that carry a contour piece: its ends are overlay
   // vertices on base vertices.
   std::vector<uint64_t> tagged_base_edges;
@@ -157,7 +160,9 @@ TextRegion label_winding(const Mesh& mesh, const MeshGeometry& geom, const CutOv
   std::vector<double> region_area;
   std::vector<uint8_t> region_outside;
   std::vector<uint8_t> set_outside;  // per union-find root: some region of its set is outside
-  IndexMap region_of;  // untouched base face -> region (before union)
+  // Untouched base face -> region (before union); the fill mostly meets about as many faces
+  // as the cut touched.
+  IndexMap region_of(2 * ov.touched_faces.size());
   auto base_tagged = [&](int a, int b) {
     return std::binary_search(tagged_base_edges.begin(), tagged_base_edges.end(), undirected_edge_key(a, b));
   };
