@@ -186,14 +186,14 @@ void apply_patch_to_copy(const Mesh& base, const TextPatch& patch, Mesh& out,
   };
   // The patch faces' own plan for the one-pass stitch needs no mesh: it is made here while
   // another core deletes the replaced faces and adds the patch's vertices, and then goes on
-  // to `beside` and to ordering the holes (queued by the deletion, so that this thread,
+  // to ordering the holes and to `beside` (queued by the deletion, so that this thread,
   // waiting for it, cannot take them first; what the other core leaves, this one takes
   // when it needs the holes or at the end).
   tbb::task_group deleting, ordering;
   deleting.run([&] {
     delete_replaced_add_vertices();
-    ordering.run(order_holes);
     if (beside) besides.run(beside);
+    ordering.run(order_holes);  // queued last, so the core that deleted takes it first
   });
   StitchPlan plan;
   try {
