@@ -12,7 +12,7 @@
 namespace geotext::bench {
 
 struct WorkerOptions {
-  int runs = 5;           // timed GeoText runs per row (after one checked warm-up run)
+  int runs = 25;          // timed GeoText runs per row (after one checked warm-up run)
   int baseline_runs = 5;  // timed Boolean runs per text (each on a fresh copy of the model)
 };
 

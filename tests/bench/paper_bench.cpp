@@ -60,7 +60,7 @@ const char* kHelp =
     "  --out DIR            output folder (default docs/benchmarks)\n"
     "  --doc FILE           markdown file whose sections are regenerated (default docs/BENCHMARKS.md)\n"
     "  --no-doc             do not touch any markdown file but DIR/results.md\n"
-    "  --runs N             timed GeoText runs per row, after one warm-up (default 5)\n"
+    "  --runs N             timed GeoText runs per row, after one warm-up (default 25)\n"
     "  --baseline-runs N    timed Boolean runs per text (default 5)\n"
     "  --quick              small models only (a smoke run of the harness)\n"
     "  --only LIST          run only these models (names as in results.json)\n"
