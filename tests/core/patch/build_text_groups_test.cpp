@@ -163,6 +163,20 @@ TEST(BuildTextGroups, AnInvalidGroupReportsAsTheWholeText) {
   EXPECT_TRUE(same_patch(g, w));
 }
 
+// The caller's work around the checks between the groups: counts its calls, keeps the patch
+// it is given and runs the checks.
+struct AroundGroupChecks {
+  int calls = 0;
+  TextPatch given;
+  void install(BuildOptions& opt) {
+    opt.around_group_checks = [this](const TextPatch& p, const std::function<void()>& checks) {
+      ++calls;
+      given = p;
+      checks();
+    };
+  }
+};
+
 // The caller's work around the checks between the groups (BuildOptions::around_group_checks)
 // is given the merged patch, the one returned when the groups stand, and the checks it runs
 // decide that: the report is the one without it.
@@ -173,17 +187,12 @@ TEST(BuildTextGroups, TheWorkAroundTheGroupChecksIsGivenThePatchReturned) {
   opt.query = &t.fx.query;
   BuildReport plain;
   const TextPatch expected = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, &plain);
-  int calls = 0;
-  TextPatch given;
-  opt.around_group_checks = [&](const TextPatch& p, const std::function<void()>& checks) {
-    ++calls;
-    given = p;
-    checks();
-  };
+  AroundGroupChecks around_checks;
+  around_checks.install(opt);
   BuildReport around;
   const TextPatch g = build_text(t.mesh, t.fx.geom, t.fx.all(), opt, &around);
-  EXPECT_EQ(calls, 1);
-  EXPECT_TRUE(same_patch(given, g));
+  EXPECT_EQ(around_checks.calls, 1);
+  EXPECT_TRUE(same_patch(around_checks.given, g));
   EXPECT_TRUE(same_patch(g, expected));
   EXPECT_EQ(around.glyph_groups, 3);
   EXPECT_TRUE(around.valid_solid);
@@ -209,20 +218,15 @@ TEST(BuildTextGroups, GroupsWhoseSolidsMeetGiveTheirMergedPatchButReturnTheWhole
     build_text(box, fx.geom, {c}, opt, &alone);
     EXPECT_TRUE(alone.valid_solid) << alone.invalid_reason;
   }
-  int calls = 0;
-  TextPatch given;
-  opt.around_group_checks = [&](const TextPatch& p, const std::function<void()>& checks) {
-    ++calls;
-    given = p;
-    checks();
-  };
+  AroundGroupChecks around_checks;
+  around_checks.install(opt);
   BuildReport report;
   const TextPatch g = build_text(box, fx.geom, fx.all(), opt, &report);
-  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(around_checks.calls, 1);
   EXPECT_EQ(report.glyph_groups, 1);
   EXPECT_FALSE(report.valid_solid);
-  EXPECT_FALSE(given.faces.empty());
-  EXPECT_FALSE(same_patch(given, g));
+  EXPECT_FALSE(around_checks.given.faces.empty());
+  EXPECT_FALSE(same_patch(around_checks.given, g));
 }
 
 }  // namespace
