@@ -1,8 +1,8 @@
 // The base mesh's own exact self-intersection check (see the header).
 #include "core/project/base_check.h"
 
+#include <algorithm>
 #include <filesystem>
-#include <unordered_set>
 #include <utility>
 
 #include "core/base/errors.h"
@@ -58,11 +58,14 @@ const BaseCheck& BaseCheckTask::result() {
 
 std::vector<std::pair<int, int>> kept_base_intersections(const BaseCheck& check,
                                                          const std::vector<int>& replaced) {
-  if (replaced.empty()) return check.intersecting;
-  const std::unordered_set<int> gone(replaced.begin(), replaced.end());
+  // Most bases have no pair at all: then nothing is looked up (this runs on every build).
+  if (replaced.empty() || check.intersecting.empty()) return check.intersecting;
+  std::vector<int> gone = replaced;
+  if (!std::is_sorted(gone.begin(), gone.end())) std::sort(gone.begin(), gone.end());
+  auto is_gone = [&](int f) { return std::binary_search(gone.begin(), gone.end(), f); };
   std::vector<std::pair<int, int>> out;
   for (const auto& p : check.intersecting)
-    if (!gone.count(p.first) && !gone.count(p.second)) out.push_back(p);
+    if (!is_gone(p.first) && !is_gone(p.second)) out.push_back(p);
   return out;
 }
 

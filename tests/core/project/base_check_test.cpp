@@ -79,6 +79,19 @@ TEST(BaseCheck, TheOutputKeepsOnlyPairsOfFacesItDoesNotReplace) {
   for (int f = 0; f < 10; ++f) unrelated.push_back(f);  // the box's bottom, far from x = 2
   for (const auto& p : check.intersecting) ASSERT_GE(p.first, 10);
   EXPECT_EQ(kept_base_intersections(check, unrelated), check.intersecting);
+  // The faces replaced may come in any order.
+  std::reverse(firsts.begin(), firsts.end());
+  EXPECT_TRUE(kept_base_intersections(check, firsts).empty());
+  const int gone = check.intersecting.back().second;
+  const std::vector<int> one_pair_gone{unrelated[3], gone, unrelated[0]};
+  auto kept = check.intersecting;
+  kept.erase(std::remove_if(kept.begin(), kept.end(),
+                            [&](const auto& p) { return p.first == gone || p.second == gone; }),
+             kept.end());
+  EXPECT_EQ(kept_base_intersections(check, one_pair_gone), kept);
+  EXPECT_LT(kept.size(), check.intersecting.size());
+  // A base without pairs keeps none, whatever is replaced.
+  EXPECT_TRUE(kept_base_intersections(BaseCheck{}, firsts).empty());
 }
 
 TEST(BaseCheck, TheMessageNamesTheFileTheCountAndTheFirstPair) {
