@@ -5,10 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <functional>
 #include <optional>
 #include <set>
+#include <type_traits>
+#include <vector>
 
 #include <tbb/task_arena.h>
 #include <tbb/task_group.h>
@@ -89,6 +92,9 @@ void check_mapped(const MappedText& text, size_t index) {
 // there (an open border, or a hole the loader left where it dropped non-manifold faces) or
 // a vertex joining several fans would make the solid open or tangled.
 void check_region(const PipelineMesh& pm, const TextPatch& patch, size_t index) {
+  // A closed base has neither: every edge has two faces, and a vertex of several fans would
+  // have a boundary gap between each two (its topology is known once its own check is done).
+  if (pm.base_check && pm.base_check->ready() && pm.base_check->result().topology.closed) return;
   const Mesh& mesh = pm.mesh;
   const bool dropped = pm.load.dropped_faces > 0 || pm.load.non_manifold_edges > 0;
   const std::string why_dropped =
@@ -375,8 +381,14 @@ struct OutputBeside {
 
   bool made_from(const TextPatch& p) const {
     return made && p.text_only == patch.text_only && p.base_vertex_count == patch.base_vertex_count &&
-           p.replaced_faces == patch.replaced_faces && p.vertices == patch.vertices &&
-           p.faces == patch.faces && p.face_is_text == patch.face_is_text;
+           same_bytes(p.replaced_faces, patch.replaced_faces) && same_bytes(p.vertices, patch.vertices) &&
+           same_bytes(p.faces, patch.faces) && same_bytes(p.face_is_text, patch.face_is_text);
+  }
+  // Bit for bit: the output made from one is then byte for byte the other's.
+  template <class T>
+  static bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
   }
 };
 

@@ -205,32 +205,43 @@ TEST(Pipeline, CurvePointOffTheSurfaceIsNamed) {
   EXPECT_NE(msg.find("from the surface"), std::string::npos) << msg;
 }
 
+// Refused whether or not the base's own check is done (with it done, a closed base skips the
+// look at the region's corners).
 TEST(Pipeline, TextRunningOffAnOpenBoundaryIsRefused) {
-  ProjectItem item;
-  item.text = "GeoText";
-  item.size = 1.0;
-  item.offset = 0.05;
-  // Along the plane's edge y = -2: the glyphs stand on +N = +y, their descent and the
-  // boundary face below are outside.
-  for (double x : {-1.9, 1.9}) {
-    ProjectCurvePoint p;
-    p.position = {x, -1.95, 0};
-    item.curve.push_back(p);
+  for (bool base_known : {false, true}) {
+    SCOPED_TRACE(base_known ? "the base's check done" : "a fresh mesh");
+    const auto plane =
+        make_pipeline_mesh(make_plane({.size_x = 4, .size_y = 4, .res_x = 16, .res_y = 16}), "plane");
+    if (base_known) {
+      EXPECT_FALSE(plane->base_check->result().topology.closed);
+      ASSERT_TRUE(plane->base_check->ready());
+    }
+    ProjectItem item;
+    item.text = "GeoText";
+    item.size = 1.0;
+    item.offset = 0.05;
+    // Along the plane's edge y = -2: the glyphs stand on +N = +y, their descent and the
+    // boundary face below are outside.
+    for (double x : {-1.9, 1.9}) {
+      ProjectCurvePoint p;
+      p.position = {x, -1.95, 0};
+      item.curve.push_back(p);
+    }
+    std::string msg = error_of(*plane, {item});
+    EXPECT_NE(msg.find("boundary"), std::string::npos) << msg;
+    // The message names a vertex on the edge, where it is (x and y of the plane's border).
+    const std::string lead = "items[0]: the text runs onto the mesh boundary at vertex ";
+    ASSERT_EQ(msg.rfind(lead, 0), 0u) << msg;
+    const size_t open = msg.find(" (", lead.size()), close = msg.find(')', open);
+    ASSERT_NE(close, std::string::npos) << msg;
+    const std::string at = msg.substr(open + 2, close - open - 2);
+    double x = 0, y = 0, z = 1;
+    ASSERT_EQ(std::sscanf(at.c_str(), "%lf, %lf, %lf", &x, &y, &z), 3) << at;
+    EXPECT_TRUE(std::abs(std::abs(x) - 2) < 1e-12 || std::abs(std::abs(y) - 2) < 1e-12) << at;
+    EXPECT_EQ(z, 0.0);
+    EXPECT_NE(msg.find("; move the curve away from the edge or make the text smaller"), std::string::npos)
+        << msg;
   }
-  std::string msg = error_of(*plane_mesh(), {item});
-  EXPECT_NE(msg.find("boundary"), std::string::npos) << msg;
-  // The message names a vertex on the edge, where it is (x and y of the plane's border).
-  const std::string lead = "items[0]: the text runs onto the mesh boundary at vertex ";
-  ASSERT_EQ(msg.rfind(lead, 0), 0u) << msg;
-  const size_t open = msg.find(" (", lead.size()), close = msg.find(')', open);
-  ASSERT_NE(close, std::string::npos) << msg;
-  const std::string at = msg.substr(open + 2, close - open - 2);
-  double x = 0, y = 0, z = 1;
-  ASSERT_EQ(std::sscanf(at.c_str(), "%lf, %lf, %lf", &x, &y, &z), 3) << at;
-  EXPECT_TRUE(std::abs(std::abs(x) - 2) < 1e-12 || std::abs(std::abs(y) - 2) < 1e-12) << at;
-  EXPECT_EQ(z, 0.0);
-  EXPECT_NE(msg.find("; move the curve away from the edge or make the text smaller"), std::string::npos)
-      << msg;
 }
 
 TEST(Pipeline, ResnapsAStaleProjectPoint) {
