@@ -53,11 +53,15 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
     const int base = out.base_vertex_count;
     const int shift = static_cast<int>(out.vertices.size());
     out.vertices.insert(out.vertices.end(), p.vertices.begin(), p.vertices.end());
-    for (const auto& f : p.faces) {
-      std::array<int, 3> g = f;
-      for (int& v : g)
-        if (v >= base) v += shift;
-      out.faces.push_back(g);
+    if (shift == 0) {  // the first patch's vertices keep their indices
+      out.faces.insert(out.faces.end(), p.faces.begin(), p.faces.end());
+    } else {
+      for (const auto& f : p.faces) {
+        std::array<int, 3> g = f;
+        for (int& v : g)
+          if (v >= base) v += shift;
+        out.faces.push_back(g);
+      }
     }
     out.face_is_text.insert(out.face_is_text.end(), p.face_is_text.begin(), p.face_is_text.end());
     if (normals)
@@ -73,7 +77,8 @@ TextPatch merge_patches(const std::vector<const TextPatch*>& patches) {
                               p.replaced_faces.end());
     out.text_only = out.text_only && p.text_only;
   }
-  std::sort(out.replaced_faces.begin(), out.replaced_faces.end());
+  if (!std::is_sorted(out.replaced_faces.begin(), out.replaced_faces.end()))
+    std::sort(out.replaced_faces.begin(), out.replaced_faces.end());
   return out;
 }
 
