@@ -63,6 +63,71 @@ std::vector<std::pair<int, int>> find_self_intersections(const Mesh& mesh,
 
 namespace {
 
+// The corner at v of a face (v, a, b), counter-clockwise: the edge a -> b of v's link.
+struct Wedge {
+  int v, a, b;
+};
+
+// Whether the wedges around one vertex make one chain or one cycle: every a and every b at
+// most once, and the walk along them from the chain's start (an a that is no b; any a on a
+// cycle) visits every wedge. Sorted, for a vertex of many faces.
+bool one_turn(std::vector<Wedge>& around, std::vector<int>& ends) {
+  const int first_a = around[0].a;
+  std::sort(around.begin(), around.end(), [](const Wedge& x, const Wedge& y) { return x.a < y.a; });
+  ends.clear();
+  for (const Wedge& w : around) ends.push_back(w.b);
+  std::sort(ends.begin(), ends.end());
+  bool ok = std::adjacent_find(around.begin(), around.end(), [](const Wedge& x, const Wedge& y) {
+              return x.a == y.a;
+            }) == around.end() &&
+            std::adjacent_find(ends.begin(), ends.end()) == ends.end();
+  if (!ok) return false;
+  auto next = [&](int x) -> const Wedge* {
+    auto it = std::lower_bound(around.begin(), around.end(), x,
+                               [](const Wedge& w, int key) { return w.a < key; });
+    return it != around.end() && it->a == x ? &*it : nullptr;
+  };
+  int start = first_a;
+  for (const Wedge& w : around)
+    if (!std::binary_search(ends.begin(), ends.end(), w.a)) start = w.a;
+  size_t steps = 0;
+  for (const Wedge* w = next(start); w && steps <= around.size(); w = next(w->b)) {
+    ++steps;
+    if (w->b == start) break;
+  }
+  return steps == around.size();
+}
+
+// The same by looking at every pair, for the few wedges of most vertices: cheaper than the
+// sorts. Where several chains or cycles start, any start leaves wedges unvisited, so the
+// answer does not depend on which one is taken.
+constexpr size_t kFewWedges = 16;
+bool one_turn_among_few(const std::vector<Wedge>& around) {
+  const size_t d = around.size();
+  for (size_t i = 0; i < d; ++i)
+    for (size_t j = i + 1; j < d; ++j)
+      if (around[i].a == around[j].a || around[i].b == around[j].b) return false;
+  auto next = [&](int x) -> const Wedge* {
+    for (const Wedge& w : around)
+      if (w.a == x) return &w;
+    return nullptr;
+  };
+  auto is_an_end = [&](int x) {
+    for (const Wedge& w : around)
+      if (w.b == x) return true;
+    return false;
+  };
+  int start = around[0].a;
+  for (const Wedge& w : around)
+    if (!is_an_end(w.a)) start = w.a;
+  size_t steps = 0;
+  for (const Wedge* w = next(start); w && steps <= d; w = next(w->b)) {
+    ++steps;
+    if (w->b == start) break;
+  }
+  return steps == d;
+}
+
 PatchTopology topology(const Mesh& base, const TextPatch& patch, const IndexMap* only) {
   // Counting sorts over the patch's own vertex numbering rather than hash maps or comparison
   // sorts: a patch has a few thousand faces, and this runs once per glyph group and once on
@@ -71,16 +136,23 @@ PatchTopology topology(const Mesh& base, const TextPatch& patch, const IndexMap*
   const int nb = patch.base_vertex_count;
   // Index maps for "replaced?" and "which patch vertex?": asked for every corner and every
   // face around the patch's base vertices, they cost a probe where a binary search took ten.
-  IndexMap replaced(patch.replaced_faces.size());
-  for (int f : patch.replaced_faces) replaced.emplace(f, 0);
+  IndexMap replaced(patch.replaced_faces.size());  // replaced face -> times listed
+  for (int f : patch.replaced_faces) ++*replaced.emplace(f, 0).first;
   auto is_replaced = [&](int f) { return replaced.contains(f); };
   auto counted = [&](int v) { return v < nb && only->contains(v); };  // with `only`
   // With `only`, the faces at its vertices: every edge and fan counted has all its faces
   // among them.
   std::vector<std::array<int, 3>> near;
-  if (only)
+  if (only && only->size() > 0) {
+    // The counted vertices span a small range of indices: most corners are told apart by it
+    // before any lookup.
+    int lowest = nb, highest = -1;
+    only->for_each([&](int v, int) { lowest = std::min(lowest, v), highest = std::max(highest, v); });
+    const auto maybe = [&](int v) { return static_cast<unsigned>(v - lowest) <= static_cast<unsigned>(highest - lowest); };
     for (const auto& t : patch.faces)
-      if (counted(t[0]) || counted(t[1]) || counted(t[2])) near.push_back(t);
+      if ((maybe(t[0]) | maybe(t[1]) | maybe(t[2])) && (counted(t[0]) || counted(t[1]) || counted(t[2])))
+        near.push_back(t);
+  }
   const std::vector<std::array<int, 3>>& faces = only ? near : patch.faces;
   // Patch vertices numbered 0..n-1: its new vertices by index, then the base vertices its
   // faces use, in the order the faces first name them.
@@ -102,9 +174,6 @@ PatchTopology topology(const Mesh& base, const TextPatch& patch, const IndexMap*
     int other;        // the edge's higher vertex
     int other_local;  // its number in the patch
     bool down;        // true: it runs from the higher vertex to the lower one
-  };
-  struct Wedge {
-    int v, a, b;  // the corner at v of a face (v, a, b), counter-clockwise
   };
   const size_t corners = 3 * faces.size();
   std::vector<int> corner_local(corners);
@@ -179,11 +248,7 @@ PatchTopology topology(const Mesh& base, const TextPatch& patch, const IndexMap*
   }
   // The border of the replaced region must be taken over by the patch, edge for edge.
   if (!patch.text_only) {
-    for (int f : patch.replaced_faces) {
-      if (only) {
-        const auto c = face_corners(base, FaceHandle(f));
-        if (!counted(c[0]) && !counted(c[1]) && !counted(c[2])) continue;
-      }
+    auto border = [&](int f) {
       for (auto h : base.fh_range(FaceHandle(f))) {
         auto g = base.face_handle(base.opposite_halfedge_handle(h));
         if (!g.is_valid() || is_replaced(g.idx())) continue;
@@ -191,11 +256,25 @@ PatchTopology topology(const Mesh& base, const TextPatch& patch, const IndexMap*
         if (only && !counted(a) && !counted(b)) continue;
         if (count_of(a, b) == 0) ++out.open_edges;
       }
+    };
+    if (only) {
+      // The replaced faces with a counted corner, found around those few vertices rather
+      // than by the corners of every replaced face; each as often as the patch lists it.
+      std::vector<int> at;
+      only->for_each([&](int v, int) {
+        if (v >= nb || v >= static_cast<int>(base.n_vertices())) return;
+        for (auto f : base.vf_range(VertexHandle(v)))
+          if (is_replaced(f.idx())) at.push_back(f.idx());
+      });
+      std::sort(at.begin(), at.end());
+      at.erase(std::unique(at.begin(), at.end()), at.end());
+      for (int f : at)
+        for (int k = replaced.find(f); k > 0; --k) border(f);
+    } else {
+      for (int f : patch.replaced_faces) border(f);
     }
   }
-  // Vertex fans: the link of each patch vertex must be one chain or one cycle. A wedge
-  // (v, a, b) is the link's edge a -> b: every a and every b at most once, and the walk along
-  // them from the chain's start (an a that is no b; any a on a cycle) visits every wedge.
+  // Vertex fans: the link of each patch vertex must be one chain or one cycle (one_turn).
   std::vector<Wedge> around;
   std::vector<int> ends;
   for (int lv = 0; lv < n; ++lv) {
@@ -210,31 +289,7 @@ PatchTopology topology(const Mesh& base, const TextPatch& patch, const IndexMap*
         int k = c[0] == v ? 0 : c[1] == v ? 1 : 2;
         around.push_back({v, c[(k + 1) % 3], c[(k + 2) % 3]});
       }
-    const int first_a = around[0].a;
-    std::sort(around.begin(), around.end(), [](const Wedge& x, const Wedge& y) { return x.a < y.a; });
-    ends.clear();
-    for (const Wedge& w : around) ends.push_back(w.b);
-    std::sort(ends.begin(), ends.end());
-    bool ok = std::adjacent_find(around.begin(), around.end(), [](const Wedge& x, const Wedge& y) {
-                return x.a == y.a;
-              }) == around.end() &&
-              std::adjacent_find(ends.begin(), ends.end()) == ends.end();
-    if (ok) {
-      auto next = [&](int x) -> const Wedge* {
-        auto it = std::lower_bound(around.begin(), around.end(), x,
-                                   [](const Wedge& w, int key) { return w.a < key; });
-        return it != around.end() && it->a == x ? &*it : nullptr;
-      };
-      int start = first_a;
-      for (const Wedge& w : around)
-        if (!std::binary_search(ends.begin(), ends.end(), w.a)) start = w.a;
-      size_t steps = 0;
-      for (const Wedge* w = next(start); w && steps <= around.size(); w = next(w->b)) {
-        ++steps;
-        if (w->b == start) break;
-      }
-      ok = steps == around.size();
-    }
+    const bool ok = around.size() <= kFewWedges ? one_turn_among_few(around) : one_turn(around, ends);
     if (!ok) ++out.non_manifold_vertices;
   }
   out.seamless = out.open_edges == 0 && out.duplicate_edges == 0;
@@ -326,11 +381,36 @@ std::vector<PatchIntersection> find_patch_parts_meeting(const Mesh& base, const 
                                                         const std::vector<int>& part_of_face,
                                                         const std::atomic<bool>* cancel) {
   GEOTEXT_ASSERT(part_of_face.size() == patch.faces.size(), "find_patch_parts_meeting: one part per face");
+  // Only a face whose box meets another part's box can meet that part (parts side by side,
+  // glyph groups along a line, leave most faces out): the search is over those faces alone.
+  // Each face of a meeting pair is among them, so the pairs are those of a search of all.
+  const int nb = patch.base_vertex_count;
+  const size_t n = patch.faces.size();
+  std::vector<BBox> box(n);
+  std::vector<std::pair<int, BBox>> part_box;  // a few parts
+  for (size_t f = 0; f < n; ++f) {
+    for (int v : patch.faces[f]) box[f].extend(v < nb ? point(base, v) : patch.vertices[v - nb]);
+    auto it = std::find_if(part_box.begin(), part_box.end(), [&](const auto& p) { return p.first == part_of_face[f]; });
+    if (it == part_box.end()) it = part_box.insert(part_box.end(), {part_of_face[f], BBox{}});
+    it->second.extend(box[f].min);
+    it->second.extend(box[f].max);
+  }
+  auto meet = [](const BBox& a, const BBox& b) {
+    return glm::all(glm::lessThanEqual(a.min, b.max)) && glm::all(glm::lessThanEqual(b.min, a.max));
+  };
   PatchSoup soup{base, patch, {}, {}, {}, {}};
-  for (const auto& t : patch.faces) soup.add(t);
+  std::vector<int> face_of, part_of;  // per soup triangle: its patch face and part
+  for (size_t f = 0; f < n; ++f)
+    for (const auto& [part, b] : part_box)
+      if (part != part_of_face[f] && meet(b, box[f])) {
+        soup.add(patch.faces[f]);
+        face_of.push_back(static_cast<int>(f));
+        part_of.push_back(part_of_face[f]);
+        break;
+      }
   std::vector<PatchIntersection> out;
-  for (auto [i, j] : find_intersections_across(soup.positions, soup.triangles, part_of_face, cancel))
-    out.push_back({i, j, false});
+  for (auto [i, j] : find_intersections_across(soup.positions, soup.triangles, part_of, cancel))
+    out.push_back({face_of[i], face_of[j], false});
   return out;
 }
 

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/mesh/make_shapes.h"
 
 namespace geotext {
@@ -124,6 +126,50 @@ TEST(CheckPatchTopology, AtSomeVerticesOnlyTheDefectsThereCount) {
   hole.replaced_faces = {b.face};
   EXPECT_EQ(check_patch_topology_at(b.mesh, hole, one).open_edges, 2);
   EXPECT_EQ(check_patch_topology_at(b.mesh, hole, far).open_edges, 0);
+}
+
+// A closed bipyramid of new vertices around a ring of k: its apexes have k faces each. Two of
+// them sharing an apex give that apex two fans, whether it has few faces or many (the check
+// looks at few by pairs and at many by sorting).
+TextPatch bipyramids(const Box& b, int k, bool two) {
+  TextPatch p = b.patch();
+  p.text_only = true;
+  const int o = b.nb;
+  auto ring = [&](double z) {
+    const int first = o + static_cast<int>(p.vertices.size());
+    for (int i = 0; i < k; ++i)
+      p.vertices.push_back(Vec3(std::cos(2 * M_PI * i / k), std::sin(2 * M_PI * i / k), z));
+    return first;
+  };
+  auto apex = [&](double z) {
+    p.vertices.push_back(Vec3(0, 0, z));
+    return o + static_cast<int>(p.vertices.size()) - 1;
+  };
+  auto add = [&](int r, int top, int bottom) {
+    for (int i = 0; i < k; ++i) {
+      const int a = r + i, c = r + (i + 1) % k;
+      p.faces.push_back({a, c, top});
+      p.faces.push_back({c, a, bottom});
+    }
+  };
+  const int r = ring(0), top = apex(1), bottom = apex(-1);
+  add(r, top, bottom);
+  if (two) add(ring(2), apex(3), top);  // standing on the first one's top
+  p.face_is_text.assign(p.faces.size(), 1);
+  return p;
+}
+
+TEST(CheckPatchTopology, AVertexOfManyFacesIsJudgedAsOneOfFew) {
+  Box b;
+  for (int k : {4, 24}) {
+    SCOPED_TRACE(k);
+    const PatchTopology one = check_patch_topology(b.mesh, bipyramids(b, k, false));
+    EXPECT_TRUE(one.seamless && one.manifold);
+    EXPECT_EQ(one.non_manifold_vertices, 0);
+    const PatchTopology two = check_patch_topology(b.mesh, bipyramids(b, k, true));
+    EXPECT_TRUE(two.seamless);
+    EXPECT_EQ(two.non_manifold_vertices, 1);  // the shared apex, with 2 k faces
+  }
 }
 
 }  // namespace
