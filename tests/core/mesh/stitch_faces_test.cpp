@@ -175,8 +175,9 @@ TEST(StitchFaces, LeavesWhatItCannotDecideToAddFace) {
   const Mesh holed = with_hole(sphere, {5}, 4);
   // A side with nothing to fill: the hole is left half open.
   expect_refused(holed, {{c[0], c[1], nv}});
-  // A directed side used twice.
+  // A directed side used twice; three sides on one edge (two of them run it the same way).
   expect_refused(holed, {c, c});
+  expect_refused(holed, {c, {c[1], c[0], nv}, {c[0], c[1], nv + 1}});
   // New faces on both sides of the hole's edge c0-c1, whose other side is a kept face: a
   // third face on that edge.
   expect_refused(holed, {{c[0], c[1], nv}, {c[1], c[0], nv + 1}});
