@@ -46,7 +46,10 @@ bool replace_apart(const std::vector<GroupBuild>& builds) {
 // faces, patch or replaced, all lie at vertices that group touches), so where every group's
 // patch was sound only the elements at these vertices need checking again.
 IndexMap touched_by_two(const Mesh& mesh, const std::vector<GroupBuild>& builds) {
-  IndexMap owner, shared;  // base vertex -> first group touching it; shared: the ones a second touches
+  // Sized for every replaced face's corners: the base vertices a patch names are among them.
+  size_t corners = 0;
+  for (const GroupBuild& b : builds) corners += 3 * b.patch.replaced_faces.size();
+  IndexMap owner(corners), shared;  // base vertex -> first group touching it; shared: the ones a second touches
   for (size_t i = 0; i < builds.size(); ++i) {
     const TextPatch& p = builds[i].patch;
     auto claim = [&](int v) {
