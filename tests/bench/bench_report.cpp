@@ -76,10 +76,13 @@ const json* find_baseline(const json& model, const std::string& text) {
   return nullptr;
 }
 
-double stage(const json& row, const char* key) {
-  if (!row.value("ok", false)) return NAN;
-  return row["median_ms"].value(key, NAN);
+double stage(const json& row, const char* key, const char* medians = "median_ms") {
+  if (!row.value("ok", false) || !row.contains(medians)) return NAN;
+  return row[medians].value(key, NAN);
 }
+
+// The runs of a row that made no output (bench_worker.cpp): the patch work alone.
+constexpr const char* kNoOutput = "median_ms_no_output";
 
 std::string paper_cell(const std::string& model, const std::string& text, const std::string& mapping) {
   for (const PaperNumber& p : paper_numbers())
@@ -137,18 +140,19 @@ void add_fits_and_targets(json& results) {
   json fits = json::object();
   for (const char* series : {"far", "table"}) {
     const auto models = series_models(results, series);
-    for (const char* mapping : {"static", "dynamic"}) {
-      json per = json::object();
-      for (const auto& [key, label] : stage_names()) {
-        std::vector<std::pair<double, double>> pts;
-        for (const json* m : models)
-          if (const json* r = find_row(*m, "GeoText", mapping))
-            pts.emplace_back((*m)["faces"].get<double>(), stage(*r, key));
-        const double s = fit_slope(pts);
-        per[key] = std::isfinite(s) ? json(s) : json(nullptr);
+    for (const char* mapping : {"static", "dynamic"})
+      for (const char* medians : {"median_ms", kNoOutput}) {
+        json per = json::object();
+        for (const auto& [key, label] : stage_names()) {
+          std::vector<std::pair<double, double>> pts;
+          for (const json* m : models)
+            if (const json* r = find_row(*m, "GeoText", mapping))
+              pts.emplace_back((*m)["faces"].get<double>(), stage(*r, key, medians));
+          const double s = fit_slope(pts);
+          per[key] = std::isfinite(s) ? json(s) : json(nullptr);
+        }
+        fits[series][std::string(mapping) + (medians == kNoOutput ? "_no_output" : "")] = per;
       }
-      fits[series][mapping] = per;
-    }
     std::vector<std::pair<double, double>> pts;
     for (const json* m : models)
       if (const json* b = find_baseline(*m, "GeoText"); b && b->value("ok", false))
@@ -185,13 +189,25 @@ void add_fits_and_targets(json& results) {
                        {"value", std::isfinite(ratio) ? json(ratio) : json(nullptr)},
                        {"met", std::isfinite(ratio) && ratio >= 80}});
   }
+  // Flat: the patch work, from the runs that make no output. With output, the second core
+  // also copies the base beside the build (the one step linear in the mesh, shown as the
+  // output copy), and the stages that share its cores grow by their share of it; results
+  // saved before those runs existed are judged on the runs with output.
   for (const char* mapping : {"static", "dynamic"}) {
-    const json& per = fits["far"][mapping];
+    const std::string bare = std::string(mapping) + "_no_output";
+    bool have_bare = false;
+    for (const auto& [key, label] : stage_names()) have_bare = have_bare || !fits["far"][bare][key].is_null();
+    const json& per = have_bare ? fits["far"][bare] : fits["far"][mapping];
+    const std::string how = have_bare ? std::string(mapping) + ", no output" : std::string(mapping);
     for (const auto& [key, label] : stage_names()) {
       const std::string k = key;
-      if (k == "output_copy" || k == "total" || k == "cpu_total" || per[k].is_null()) continue;
+      // Without output the whole run is the patch work: its total stands for the total
+      // without the copy.
+      const bool whole = have_bare && k == "total";
+      if (k == "output_copy" || k == "cpu_total" || (k == "total" && !whole) || per[k].is_null()) continue;
       const double slope = per[k].get<double>();
-      targets.push_back({{"what", std::string(label) + " (" + mapping + ") flat: slope <= 0.1"},
+      targets.push_back({{"what", (whole ? std::string("total") : std::string(label)) + " (" + how +
+                                      ") flat: slope <= 0.1"},
                          {"value", slope}, {"met", slope <= 0.1}});
     }
   }
@@ -358,15 +374,24 @@ ReportText make_report(const json& results, const std::string& png_path, const s
        "the same text, so the cut and build stages grow with the local density there, not "
        "with the mesh size). Slope of the least-squares line through log10(ms) against "
        "log10(faces); 0 is flat, 1 is linear.\n\n"
-    << "| stage | far series, static | far series, dynamic | table models, static | table models, dynamic |\n"
-       "|---|---:|---:|---:|---:|\n";
+    << "The far series is timed twice: as the other rows (the output made, its copy of the base "
+       "on the second core beside the build: a time linear in the mesh, which the stages beside "
+       "it share their cores with) and making no output (the patch work alone, on which the "
+       "flatness targets are judged).\n\n"
+    << "| stage | far series, static | far series, dynamic | far, no output, static | far, no output, dynamic "
+       "| table models, static | table models, dynamic |\n"
+       "|---|---:|---:|---:|---:|---:|---:|\n";
   const json& fits = results["fits"];
   auto slope = [](const json& v) { return v.is_null() ? std::string("n/a") : fmt(v.get<double>()); };
+  auto fit = [&](const char* series, const std::string& mapping, const char* key) -> std::string {
+    if (!fits.contains(series) || !fits[series].contains(mapping)) return "n/a";
+    return slope(fits[series][mapping].value(key, json()));
+  };
   for (const auto& [key, label] : stage_names())
-    s << "| " << label << " | " << slope(fits["far"]["static"][key]) << " | "
-      << slope(fits["far"]["dynamic"][key]) << " | " << slope(fits["table"]["static"][key]) << " | "
-      << slope(fits["table"]["dynamic"][key]) << " |\n";
-  s << "| Boolean baseline total | | | " << slope(fits["table"]["baseline_total"]) << " | |\n\n"
+    s << "| " << label << " | " << fit("far", "static", key) << " | " << fit("far", "dynamic", key) << " | "
+      << fit("far", "static_no_output", key) << " | " << fit("far", "dynamic_no_output", key) << " | "
+      << fit("table", "static", key) << " | " << fit("table", "dynamic", key) << " |\n";
+  s << "| Boolean baseline total | | | | | " << slope(fits["table"]["baseline_total"]) << " | |\n\n"
     << "| flatness target | slope | |\n|---|---:|---|\n";
   for (const json& t : results["targets"]) {
     const std::string w = t.value("what", "");
@@ -392,9 +417,9 @@ ReportText make_report(const json& results, const std::string& png_path, const s
 
   // The plot: one panel per series, each stage's medians and its fitted line.
   std::ostringstream g;
-  g << "set terminal pngcairo size 1500,640 font 'DejaVu Sans,10'\nset output '" << png_path << "'\n"
+  g << "set terminal pngcairo size 1500,760 font 'DejaVu Sans,10'\nset output '" << png_path << "'\n"
     << "set logscale xy\nset format x '10^{%L}'\nset format y '10^{%L}'\nset grid\n"
-    << "set key top left opaque box font ',8' spacing 0.9\nset xlabel 'mesh faces'\nset ylabel 'ms (median)'\n"
+    << "set key outside below center maxcols 3 font ',8' spacing 0.9\nset xlabel 'mesh faces'\nset ylabel 'ms (median)'\n"
     << "set multiplot layout 1,2\n";
   const std::vector<const char*> plotted = {"outline_mapping", "curve_generation", "text_generation",
                                             "self_intersection", "collision", "output_copy", "total"};
@@ -411,7 +436,9 @@ ReportText make_report(const json& results, const std::string& png_path, const s
         g << " " << num(v > 0 ? v : NAN);
       }
       const json* bl = find_baseline(*m, "GeoText");
-      g << " " << num(bl && bl->value("ok", false) ? (*bl)["median_ms"].value("total", NAN) : NAN) << "\n";
+      g << " " << num(bl && bl->value("ok", false) ? (*bl)["median_ms"].value("total", NAN) : NAN);
+      const double bare = stage(*r, "total", kNoOutput);
+      g << " " << num(bare > 0 ? bare : NAN) << "\n";
     }
     g << "EOD\n";
     g << "set title '" << (std::string(series) == "far" ? "bunny + far component" : "table models")
@@ -427,6 +454,13 @@ ReportText make_report(const json& results, const std::string& png_path, const s
       ++col;
     }
     const json& bf = results["fits"][series]["baseline_total"];
+    const std::string bare_fits = std::string(mapping) + "_no_output";
+    const json bare = results["fits"][series].contains(bare_fits) ? results["fits"][series][bare_fits].value("total", json())
+                                                                  : json();
+    if (!bare.is_null())
+      g << "$" << series << " using 1:" << col + 1
+        << " with linespoints lw 2 dt 3 pt 9 lc rgb 'dark-green' title 'total, no output (slope " << fmt(bare.get<double>())
+        << ")', ";
     if (bf.is_null()) {
       g << "NaN notitle\n";
       continue;

@@ -81,7 +81,8 @@ ProjectItem make_item(const Placement& place, const std::string& text, Mapping m
   return item;
 }
 
-// One (text, mapping) row: a checked warm-up run, then `runs` timed runs without the check.
+// One (text, mapping) row: a checked warm-up run, then `runs` timed runs without the check,
+// and `runs` more that make no output.
 json time_geotext(const PipelineMesh& pm, FontCache& fonts, const ProjectItem& item, int runs,
                   PlacementCurve* curve_out) {
   json row = {{"text", item.text}, {"mapping", to_string(item.mapping)}, {"size", item.size},
@@ -128,6 +129,28 @@ json time_geotext(const PipelineMesh& pm, FontCache& fonts, const ProjectItem& i
     med["cpu_total"] = median(cpu);
     row["median_ms"] = med;
     row["total_ms_runs"] = all_total;
+
+    // The same runs making no output: the patch work alone, without the copy of the base that
+    // a run with output makes on the second core beside it (a time linear in the mesh, which
+    // the stages above share their cores with). The scaling's flatness is judged on these.
+    PipelineOptions bare = timed;
+    bare.build_output = false;
+    std::vector<StageTimes> bare_samples;
+    std::vector<double> bare_cpu;
+    for (int r = 0; r < runs; ++r) {
+      const double c0 = cpu_ms();
+      bare_samples.push_back(run_pipeline(pm, {item}, fonts, bare).report.times);
+      bare_cpu.push_back(cpu_ms() - c0);
+    }
+    json bare_med = json::object();
+    for (const auto& [key, field] : stage_fields()) {
+      if (field == &StageTimes::apply_ms) continue;  // no output, no copy
+      std::vector<double> v;
+      for (const StageTimes& t : bare_samples) v.push_back(t.*field);
+      bare_med[key] = median(v);
+    }
+    bare_med["cpu_total"] = median(bare_cpu);
+    row["median_ms_no_output"] = bare_med;
     row["peak_rss_mib"] = peak_rss_mib();
     row["ok"] = true;
   } catch (const std::exception& e) {
