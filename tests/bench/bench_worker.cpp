@@ -105,28 +105,39 @@ json time_geotext(const PipelineMesh& pm, FontCache& fonts, const ProjectItem& i
     for (const GlyphReport& g : rep.items.at(0).glyphs) shifted += g.shift != 0.0 ? 1 : 0;
     row["shifted_glyphs"] = shifted;
 
+    // `runs` timed runs under `options`: their stage times and CPU times.
+    auto time_runs = [&](const PipelineOptions& options, std::vector<StageTimes>& samples,
+                         std::vector<double>& cpu) {
+      for (int r = 0; r < runs; ++r) {
+        const double c0 = cpu_ms();
+        samples.push_back(run_pipeline(pm, {item}, fonts, options).report.times);
+        cpu.push_back(cpu_ms() - c0);
+      }
+    };
+    // The stage medians of those runs (the output copy's only when an output was made).
+    auto medians = [](const std::vector<StageTimes>& samples, const std::vector<double>& cpu, bool output) {
+      json med = json::object();
+      for (const auto& [key, field] : stage_fields()) {
+        if (!output && field == &StageTimes::apply_ms) continue;
+        std::vector<double> v;
+        for (const StageTimes& t : samples) v.push_back(t.*field);
+        med[key] = median(v);
+      }
+      med["cpu_total"] = median(cpu);
+      return med;
+    };
     PipelineOptions timed;
     timed.check_output = false;
     std::vector<StageTimes> samples;
     std::vector<double> cpu;
-    for (int r = 0; r < runs; ++r) {
-      const double c0 = cpu_ms();
-      samples.push_back(run_pipeline(pm, {item}, fonts, timed).report.times);
-      cpu.push_back(cpu_ms() - c0);
-    }
-    json med = json::object(), all_total = json::array();
-    for (const auto& [key, field] : stage_fields()) {
-      std::vector<double> v;
-      for (const StageTimes& t : samples) v.push_back(t.*field);
-      med[key] = median(v);
-    }
+    time_runs(timed, samples, cpu);
+    json med = medians(samples, cpu, true), all_total = json::array();
     std::vector<double> without_copy;
     for (const StageTimes& t : samples) {
       without_copy.push_back(t.total_ms - t.apply_ms);
       all_total.push_back(t.total_ms);
     }
     med["total_without_copy"] = median(without_copy);
-    med["cpu_total"] = median(cpu);
     row["median_ms"] = med;
     row["total_ms_runs"] = all_total;
 
@@ -137,20 +148,8 @@ json time_geotext(const PipelineMesh& pm, FontCache& fonts, const ProjectItem& i
     bare.build_output = false;
     std::vector<StageTimes> bare_samples;
     std::vector<double> bare_cpu;
-    for (int r = 0; r < runs; ++r) {
-      const double c0 = cpu_ms();
-      bare_samples.push_back(run_pipeline(pm, {item}, fonts, bare).report.times);
-      bare_cpu.push_back(cpu_ms() - c0);
-    }
-    json bare_med = json::object();
-    for (const auto& [key, field] : stage_fields()) {
-      if (field == &StageTimes::apply_ms) continue;  // no output, no copy
-      std::vector<double> v;
-      for (const StageTimes& t : bare_samples) v.push_back(t.*field);
-      bare_med[key] = median(v);
-    }
-    bare_med["cpu_total"] = median(bare_cpu);
-    row["median_ms_no_output"] = bare_med;
+    time_runs(bare, bare_samples, bare_cpu);
+    row["median_ms_no_output"] = medians(bare_samples, bare_cpu, false);
     row["peak_rss_mib"] = peak_rss_mib();
     row["ok"] = true;
   } catch (const std::exception& e) {
