@@ -125,22 +125,20 @@ void GroupsAhead::start(int root, const MappedText& text) {
   tbb::this_task_arena::isolate([&] { tasks_.run(run); });
 }
 
-bool GroupsAhead::draft(Build& b) {
+void GroupsAhead::draft(Build& b) {
   int queued = kQueued;
-  if (!b.state.compare_exchange_strong(queued, kDrafting)) return false;
+  if (!b.state.compare_exchange_strong(queued, kDrafting)) return;
   BuildOptions o = options_;
   o.cancel = &b.stop;
   draft_group(mesh_, geom_, b.contours, o, &b.text, b.result);
   b.state.store(kDrafted);
-  return true;
 }
 
-bool GroupsAhead::finish_half(Build& b) {
+void GroupsAhead::finish_half(Build& b) {
   int drafted = kDrafted;
-  if (!b.state.compare_exchange_strong(drafted, kFinishing)) return false;
+  if (!b.state.compare_exchange_strong(drafted, kFinishing)) return;
   finish_group(b.result, text_part_);
   b.state.store(kDone);
-  return true;
 }
 
 void GroupsAhead::draft_claimed() {

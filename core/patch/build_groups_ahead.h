@@ -81,9 +81,9 @@ class GroupsAhead {
  private:
   struct Build;
   void start(int root, const MappedText& text);
-  // The build's halves, each done here unless another core has taken it; true when done here.
-  bool draft(Build& b);
-  bool finish_half(Build& b);
+  // The build's halves, each done here unless another core has taken it.
+  void draft(Build& b);
+  void finish_half(Build& b);
 
   const Mesh& mesh_;
   const MeshGeometry& geom_;
