@@ -75,7 +75,8 @@ struct BuildOptions {
   // the text to be built together. Work that needs only the patch (the output mesh) is done
   // there beside them rather than after the report (docs/ARCHITECTURE.md, "Glyphs on both
   // cores"). Not called for a text built together.
-  std::function<void(const TextPatch& patch, const std::function<void()>& checks)> around_group_checks;
+  using AroundGroupChecks = std::function<void(const TextPatch& patch, const std::function<void()>& checks)>;
+  AroundGroupChecks around_group_checks;
 };
 
 struct BuildReport {

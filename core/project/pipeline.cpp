@@ -234,8 +234,7 @@ void check_base_kept(const PipelineMesh& pm, PipelineResult& result) {
 PipelineItemResult run_item(const PipelineMesh& pm, const ProjectItem& item, size_t index,
                             FontCache& fonts, const PipelineOptions& options,
                             std::shared_ptr<const ItemFront> front, ItemReport& report,
-                            std::function<void(const TextPatch&, const std::function<void()>&)>
-                                around_group_checks) {
+                            BuildOptions::AroundGroupChecks around_group_checks) {
   const auto t_item = Clock::now();
   check_item(item, index, pm.geometry.bbox.diagonal());
   PipelineItemResult out;
@@ -521,7 +520,7 @@ PipelineResult run_pipeline(const PipelineMesh& pm, const std::vector<ProjectIte
   // its glyph groups, once the copy of the base is ready (docs/ARCHITECTURE.md, "Glyphs on
   // both cores").
   OutputBeside beside;
-  std::function<void(const TextPatch&, const std::function<void()>&)> output_beside;
+  BuildOptions::AroundGroupChecks output_beside;
   if (copy_beside && items.size() == 1)
     output_beside = [&](const TextPatch& patch, const std::function<void()>& checks) {
       if (beside.made || !base_copy || !base_copy->done()) return checks();
